@@ -350,23 +350,6 @@ impl UniformHermite {
         self.h
     }
 
-    /// Values of `self` and `other` at `t`, inside the domain, with the cell located once.
-    /// `other` must share the grid (same `x0`, `h` and length; checked in debug builds).
-    #[inline]
-    pub fn eval_pair_inside(&self, other: &Self, t: f64) -> (f64, f64) {
-        debug_assert!(self.x0 == other.x0 && self.h == other.h && self.y.len() == other.y.len());
-        let n = self.y.len();
-        let u = ((t - self.x0) * self.inv_h).clamp(0.0, (n - 1) as f64);
-        let k = (u as usize).min(n - 2);
-        let s = u - k as f64;
-        let cubic = |y: &[f64], m: &[f64]| {
-            let (y0, y1, m0, m1) = (y[k], y[k + 1], m[k], m[k + 1]);
-            let d = y1 - y0;
-            y0 + s * (m0 + s * (3.0 * d - 2.0 * m0 - m1 + s * (m0 + m1 - 2.0 * d)))
-        };
-        (cubic(&self.y, &self.m), cubic(&other.y, &other.m))
-    }
-
     /// Value at `t`.
     #[inline]
     pub fn eval(&self, t: f64) -> f64 {
@@ -390,6 +373,67 @@ impl UniformHermite {
                 Extrapolation::Linear => self.y[i] + self.m[i] * (u - edge),
             }
         }
+    }
+}
+
+/// Two smooth tables on one uniform grid, stored interleaved so that one evaluation locates
+/// the cell once and reads both from one cache line: `(a(t), b(t))` with the interpolation
+/// of [`UniformHermite::smooth`]. The form for the hot loops of the friction models (a
+/// loss-modulus and a modulus-squared integral at the same frequency).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UniformHermitePair {
+    x0: f64,
+    inv_h: f64,
+    /// `(a_k, h a'_k, b_k, h b'_k)` per node.
+    nodes: Vec<[f64; 4]>,
+}
+
+impl UniformHermitePair {
+    /// Fourth-order slopes for both (as [`UniformHermite::smooth`]); `a` and `b` of the same
+    /// length, at least five values.
+    pub fn smooth(x0: f64, h: f64, a: Vec<f64>, b: Vec<f64>) -> Result<Self, NumericsError> {
+        if a.len() != b.len() {
+            return Err(NumericsError::InvalidArgument(format!(
+                "a table pair needs equal lengths, got {} and {}",
+                a.len(),
+                b.len()
+            )));
+        }
+        let (a, b) = (
+            UniformHermite::smooth(x0, h, a)?,
+            UniformHermite::smooth(x0, h, b)?,
+        );
+        let nodes = (0..a.y.len())
+            .map(|k| [a.y[k], a.m[k], b.y[k], b.m[k]])
+            .collect();
+        Ok(Self {
+            x0,
+            inv_h: a.inv_h,
+            nodes,
+        })
+    }
+
+    /// `(x_first, x_last)`.
+    pub fn domain(&self) -> (f64, f64) {
+        (
+            self.x0,
+            self.x0 + (self.nodes.len() - 1) as f64 / self.inv_h,
+        )
+    }
+
+    /// `(a(t), b(t))` for `t` inside the domain (clamped to it otherwise).
+    #[inline(always)]
+    pub fn eval_inside(&self, t: f64) -> (f64, f64) {
+        let n = self.nodes.len();
+        let u = ((t - self.x0) * self.inv_h).clamp(0.0, (n - 1) as f64);
+        let k = (u as usize).min(n - 2);
+        let s = u - k as f64;
+        let (p, q) = (&self.nodes[k], &self.nodes[k + 1]);
+        let cubic = |y0: f64, m0: f64, y1: f64, m1: f64| {
+            let d = y1 - y0;
+            y0 + s * (m0 + s * (3.0 * d - 2.0 * m0 - m1 + s * (m0 + m1 - 2.0 * d)))
+        };
+        (cubic(p[0], p[1], q[0], q[1]), cubic(p[2], p[3], q[2], q[3]))
     }
 }
 

@@ -11,24 +11,22 @@ const ERF_MAX: f64 = 6.0;
 const ERF_STEP: f64 = 1.0 / 256.0;
 
 struct ErfTable {
-    /// erf(x_k), x_k = k h
-    value: Vec<f64>,
-    /// h · erf'(x_k) = h (2/√π) e^{−x_k²}
-    slope: Vec<f64>,
+    /// `(erf(x_k), h erf'(x_k))`, `x_k = k h`, `erf'(x) = (2/√π) e^{−x²}` (interleaved: one
+    /// cache line per cell)
+    nodes: Vec<[f64; 2]>,
 }
 
 fn erf_table() -> &'static ErfTable {
     static TABLE: OnceLock<ErfTable> = OnceLock::new();
     TABLE.get_or_init(|| {
         let n = (ERF_MAX / ERF_STEP) as usize + 1;
-        let value = (0..n).map(|k| libm::erf(k as f64 * ERF_STEP)).collect();
-        let slope = (0..n)
+        let nodes = (0..n)
             .map(|k| {
                 let x = k as f64 * ERF_STEP;
-                ERF_STEP * 2.0 / PI.sqrt() * (-x * x).exp()
+                [libm::erf(x), ERF_STEP * 2.0 / PI.sqrt() * (-x * x).exp()]
             })
             .collect();
-        ErfTable { value, slope }
+        ErfTable { nodes }
     })
 }
 
@@ -38,25 +36,24 @@ fn erf_table() -> &'static ErfTable {
 /// error stays small where erf is small). Absolute error below 3e-12 (the Hermite bound h⁴ max|erf⁗|/384), relative error below
 /// 1e-10 (tested against `libm::erf`); about four times faster than `libm::erf` in the
 /// Persson model's loop. Negative `x` is mirrored.
-#[inline]
+#[inline(always)]
 pub fn erf_fast(x: f64) -> f64 {
-    if x < 0.0 {
-        return -erf_fast(-x);
-    }
-    if x >= ERF_MAX {
-        return 1.0;
-    }
-    if x < ERF_STEP {
-        let x2 = x * x;
-        return 2.0 / PI.sqrt() * x * (1.0 - x2 / 3.0 + x2 * x2 / 10.0);
-    }
-    let t = erf_table();
-    let u = x / ERF_STEP;
-    let k = u as usize;
-    let s = u - k as f64;
-    let (y0, y1, m0, m1) = (t.value[k], t.value[k + 1], t.slope[k], t.slope[k + 1]);
-    let d = y1 - y0;
-    y0 + s * (m0 + s * (3.0 * d - 2.0 * m0 - m1 + s * (m0 + m1 - 2.0 * d)))
+    let a = x.abs();
+    let value = if a >= ERF_MAX {
+        1.0
+    } else if a < ERF_STEP {
+        let x2 = a * a;
+        2.0 / PI.sqrt() * a * (1.0 - x2 / 3.0 + x2 * x2 / 10.0)
+    } else {
+        let t = erf_table();
+        let u = a * (1.0 / ERF_STEP);
+        let k = u as usize;
+        let s = u - k as f64;
+        let ([y0, m0], [y1, m1]) = (t.nodes[k], t.nodes[k + 1]);
+        let d = y1 - y0;
+        y0 + s * (m0 + s * (3.0 * d - 2.0 * m0 - m1 + s * (m0 + m1 - 2.0 * d)))
+    };
+    value.copysign(x)
 }
 
 #[cfg(test)]

@@ -62,7 +62,7 @@ use crate::friction::{
     Conditions, Contribution, Diagnostic, FrictionError, FrictionModel, FrictionResult,
 };
 use crate::material::{Compound, ModulusModel};
-use crate::numerics::interpolation::{Pchip, UniformHermite};
+use crate::numerics::interpolation::{Pchip, UniformHermite, UniformHermitePair};
 use crate::numerics::quadrature::{adaptive, AdaptiveOptions, GaussLegendre};
 use std::f64::consts::{LN_10, PI};
 
@@ -184,8 +184,8 @@ impl GwTables {
 /// The compound's `E''` and `|E|` at the reference temperature, tabulated in `ln ω`.
 #[derive(Debug, Clone)]
 struct ModulusTables {
-    loss: UniformHermite,
-    magnitude: UniformHermite,
+    /// `(E'', |E|)`.
+    modulus: UniformHermitePair,
     ln_range: (f64, f64),
 }
 
@@ -201,8 +201,7 @@ impl ModulusTables {
             magnitude.push(m.storage.hypot(m.loss));
         }
         Ok(Self {
-            loss: UniformHermite::smooth(u0, h, loss).map_err(numerics)?,
-            magnitude: UniformHermite::smooth(u0, h, magnitude).map_err(numerics)?,
+            modulus: UniformHermitePair::smooth(u0, h, loss, magnitude).map_err(numerics)?,
             ln_range: (u0, u1),
         })
     }
@@ -211,7 +210,7 @@ impl ModulusTables {
     #[inline]
     fn at(&self, ln_omega: f64, model: &dyn ModulusModel) -> (f64, f64) {
         if ln_omega >= self.ln_range.0 && ln_omega <= self.ln_range.1 {
-            self.loss.eval_pair_inside(&self.magnitude, ln_omega)
+            self.modulus.eval_inside(ln_omega)
         } else {
             let m = model.modulus(ln_omega.exp());
             (m.loss, m.storage.hypot(m.loss))

@@ -20,7 +20,7 @@
 use crate::contact::persson::AngularQuadrature;
 use crate::friction::FrictionError;
 use crate::material::ModulusModel;
-use crate::numerics::interpolation::UniformHermite;
+use crate::numerics::interpolation::UniformHermitePair;
 use crate::numerics::quadrature::GaussLegendre;
 use crate::surface::anisotropic::AnisotropicPsd;
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -28,8 +28,8 @@ use std::f64::consts::{FRAC_PI_2, PI};
 /// The complex modulus at the reference temperature tabulated in `ln ω`.
 #[derive(Debug, Clone)]
 pub struct ModulusTable {
-    storage: UniformHermite,
-    loss: UniformHermite,
+    /// `(E', E'')`.
+    modulus: UniformHermitePair,
     ln_range: (f64, f64),
 }
 
@@ -46,8 +46,7 @@ impl ModulusTable {
             .unzip();
         let numerics = |e: crate::numerics::NumericsError| FrictionError::Numerics(e.to_string());
         Ok(Self {
-            storage: UniformHermite::smooth(u0, h, storage).map_err(numerics)?,
-            loss: UniformHermite::smooth(u0, h, loss).map_err(numerics)?,
+            modulus: UniformHermitePair::smooth(u0, h, storage, loss).map_err(numerics)?,
             ln_range: (u0, u1),
         })
     }
@@ -56,7 +55,7 @@ impl ModulusTable {
     #[inline]
     pub fn at_ln_omega(&self, ln_omega: f64, model: &dyn ModulusModel) -> (f64, f64) {
         if ln_omega >= self.ln_range.0 && ln_omega <= self.ln_range.1 {
-            self.storage.eval_pair_inside(&self.loss, ln_omega)
+            self.modulus.eval_inside(ln_omega)
         } else {
             let m = model.modulus(ln_omega.exp());
             (m.storage, m.loss)

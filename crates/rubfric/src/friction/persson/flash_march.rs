@@ -24,7 +24,7 @@
 //! [`TemperatureSolver`] then solves `T_i = F(T_i)` by a secant iteration that remembers the
 //! slope of `F` from the node before.
 
-use super::flash::{kernel, separable_kernel, SeparableKernel, SEPARABLE_TERMS};
+use super::flash::{kernel, separable_kernel, SEPARABLE_TERMS};
 use super::grid::ScaleGrid;
 use crate::friction::FrictionError;
 use crate::numerics::roots::{brent, expand_bracket, DEFAULT_TOLERANCE};
@@ -144,17 +144,23 @@ pub enum HeatSum<'a> {
 
 impl<'a> HeatSum<'a> {
     /// The separable sum where a plan is given and the lateral loss is on, else the direct one.
-    pub fn new(grid: &'a ScaleGrid, plan: Option<&'a FlashPlan>, setting: FlashSetting) -> Self {
+    /// The march starts at node `start`: the heat sources below it are zero.
+    pub fn new(
+        grid: &'a ScaleGrid,
+        plan: Option<&'a FlashPlan>,
+        setting: FlashSetting,
+        start: usize,
+    ) -> Self {
         match plan {
             Some(plan) if setting.lateral_loss => {
-                HeatSum::Separable(SeparableSum::new(grid, plan, setting))
+                HeatSum::Separable(SeparableSum::new(grid, plan, setting, start))
             }
             _ => HeatSum::Direct { grid, setting },
         }
     }
 
-    /// `(E_i, σ_i)` at node `i` from the heat sources `heat[..i]` (called for `i = 0, 1, …`
-    /// in order: the separable sum accumulates `heat[i − 1]`).
+    /// `(E_i, σ_i)` at node `i` from the heat sources `heat[..i]` (called for `i = start,
+    /// start + 1, …` in order: the separable sum accumulates `heat[i − 1]`).
     #[inline]
     pub fn at_node(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
         match self {
@@ -166,27 +172,62 @@ impl<'a> HeatSum<'a> {
 
 /// The separable sum: `E_i = π t_i Σ_n c_n(β_i) [M_n(i) + Σ_corrections H_k (w_k^{(i)} − W_k)
 /// (q_k/q_i)ⁿ]`, `σ_i = π t_i w_i^{(i)} Σ_n c_n(β_i)`.
+///
+/// Everything that does not depend on the heat sources — the coefficients `π t_i c(β_i)` of
+/// every node and the corrections contracted with them — is computed in one pass when the
+/// sum is made (independent across nodes, so it pipelines), which leaves the march with the
+/// moment update, one dot product and a few scalar corrections per node.
 pub struct SeparableSum<'a> {
     plan: &'a FlashPlan,
-    grid: &'a ScaleGrid,
-    kernel: &'static SeparableKernel,
-    /// `β_i²/q_i = D f π/v` and its logarithm.
-    beta_squared_per_q: (f64, f64),
-    /// `t_i q_i = f π/v`.
-    dwell_times_q: f64,
+    /// First node of the march (the heat of earlier nodes is taken as zero).
+    start: usize,
+    /// `π t_i c(β_i)` for `i ≥ start` (index `i − start`).
+    coefficients: Vec<[f64; SEPARABLE_TERMS]>,
+    /// `σ_i` for `i ≥ start`.
+    own: Vec<f64>,
+    /// `π t_i Σ_n c_n(β_i) (w_k^{(i)} − W_k)(q_k/q_i)ⁿ`, parallel to `plan.corrections`.
+    corrections: Vec<f64>,
     /// `M(i)`.
     moments: [f64; SEPARABLE_TERMS],
 }
 
 impl<'a> SeparableSum<'a> {
-    fn new(grid: &'a ScaleGrid, plan: &'a FlashPlan, setting: FlashSetting) -> Self {
+    fn new(grid: &'a ScaleGrid, plan: &'a FlashPlan, setting: FlashSetting, start: usize) -> Self {
+        let kernel = separable_kernel();
+        // β² = q² D t = (D f π/v) q; ln β from the grid's ln q; t_i q_i = f π/v
         let b = setting.diffusivity * setting.dwell_factor * PI / setting.velocity;
+        let ln_b = b.ln();
+        let dwell_times_q = setting.dwell_factor * PI / setting.velocity;
+        let (q, ln_q) = (grid.wavevectors(), grid.ln_wavevectors());
+        let coefficients: Vec<[f64; SEPARABLE_TERMS]> = (start..grid.len())
+            .map(|i| {
+                let scale = PI * dwell_times_q / q[i];
+                kernel
+                    .coefficients(b * q[i], 0.5 * (ln_b + ln_q[i]))
+                    .map(|c| c * scale)
+            })
+            .collect();
+        let own = coefficients
+            .iter()
+            .enumerate()
+            .map(|(j, c)| plan.own_weight[start + j] * c.iter().sum::<f64>())
+            .collect();
+        let mut corrections = vec![0.0; plan.corrections.len()];
+        for i in start..grid.len() {
+            let range = plan.first[i]..plan.first[i + 1];
+            for (d, (_, p)) in corrections[range.clone()]
+                .iter_mut()
+                .zip(&plan.corrections[range])
+            {
+                *d = dot(&coefficients[i - start], p);
+            }
+        }
         Self {
             plan,
-            grid,
-            kernel: separable_kernel(),
-            beta_squared_per_q: (b, b.ln()),
-            dwell_times_q: setting.dwell_factor * PI / setting.velocity,
+            start,
+            coefficients,
+            own,
+            corrections,
             moments: [0.0; SEPARABLE_TERMS],
         }
     }
@@ -194,29 +235,23 @@ impl<'a> SeparableSum<'a> {
     #[inline]
     fn at_node(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
         let plan = self.plan;
-        let q = self.grid.wavevectors()[i];
         // M(i) = (q_{i−1}/q_i)ⁿ (M(i−1) + W_{i−1} H_{i−1})
-        if i > 0 {
+        if i > self.start {
             let added = plan.weight[i - 1] * heat[i - 1];
             for (m, d) in self.moments.iter_mut().zip(&plan.decay[i]) {
                 *m = d * (*m + added);
             }
         }
-        // the moments with the partial weights of the end of the rule
-        let mut total = self.moments;
-        for (k, p) in &plan.corrections[plan.first[i]..plan.first[i + 1]] {
-            for (t, p) in total.iter_mut().zip(p) {
-                *t += heat[*k] * p;
-            }
-        }
-        // β² = q² D t = (D f π/v) q; ln β from the grid's ln q
-        let beta_squared = self.beta_squared_per_q.0 * q;
-        let ln_beta = 0.5 * (self.beta_squared_per_q.1 + self.grid.ln_wavevectors()[i]);
-        let c = self.kernel.coefficients(beta_squared, ln_beta);
-        let scale = PI * self.dwell_times_q / q;
+        let range = plan.first[i]..plan.first[i + 1];
+        let corrected: f64 = plan.corrections[range.clone()]
+            .iter()
+            .zip(&self.corrections[range])
+            .map(|((k, _), d)| heat[*k] * d)
+            .sum();
+        let j = i - self.start;
         (
-            scale * dot(&c, &total),
-            scale * plan.own_weight[i] * dot(&c, &[1.0; SEPARABLE_TERMS]),
+            dot(&self.coefficients[j], &self.moments) + corrected,
+            self.own[j],
         )
     }
 }
@@ -323,22 +358,27 @@ mod tests {
                 dwell_factor: 1.0,
                 lateral_loss: true,
             };
-            let mut fast = HeatSum::new(&grid, Some(&plan), setting);
-            let mut slow = HeatSum::new(&grid, None, setting);
-            assert!(matches!(fast, HeatSum::Separable(_)));
-            for i in 0..grid.len() {
-                let (e, s) = fast.at_node(i, &h);
-                let (e_ref, s_ref) = slow.at_node(i, &h);
-                // relative to the total, E_i + σ_i H_i (E_0 = 0)
-                let total = e_ref + s_ref * h[i];
-                assert!(
-                    (e - e_ref).abs() <= 2e-8 * total,
-                    "v = {v}, node {i}: {e} vs {e_ref}"
-                );
-                assert!(
-                    (s / s_ref - 1.0).abs() < 1e-8,
-                    "v = {v}, node {i}: {s} vs {s_ref}"
-                );
+            // from the first node, and from a later one with no heat below it
+            for start in [0, 40] {
+                let mut h = h.clone();
+                h[..start].fill(0.0);
+                let mut fast = HeatSum::new(&grid, Some(&plan), setting, start);
+                let mut slow = HeatSum::new(&grid, None, setting, start);
+                assert!(matches!(fast, HeatSum::Separable(_)));
+                for i in start..grid.len() {
+                    let (e, s) = fast.at_node(i, &h);
+                    let (e_ref, s_ref) = slow.at_node(i, &h);
+                    // relative to the total, E_i + σ_i H_i (E_0 = 0)
+                    let total = e_ref + s_ref * h[i];
+                    assert!(
+                        (e - e_ref).abs() <= 2e-8 * total,
+                        "v = {v}, start {start}, node {i}: {e} vs {e_ref}"
+                    );
+                    assert!(
+                        (s / s_ref - 1.0).abs() < 1e-8,
+                        "v = {v}, node {i}: {s} vs {s_ref}"
+                    );
+                }
             }
         }
     }

@@ -190,6 +190,16 @@ impl ScaleGrid {
         window.iter().zip(w).map(|(a, b)| a * b).sum()
     }
 
+    /// [`Self::march_step`] split into the part from the samples before node `i` and the
+    /// weight of `f[i]`, `(Σ_{k<i} w_k f_k, w_i)`: for a march whose sample at node `i` is
+    /// still being solved for. `i ≥ 1`.
+    #[inline]
+    pub fn march_step_split(&self, f: &[f64], i: usize) -> (f64, f64) {
+        let (first, w) = &self.march[i];
+        let before = f[*first..i].iter().zip(w).map(|(a, b)| a * b).sum();
+        (before, w[i - first])
+    }
+
     /// First sample index and count of the backward rule's window at node `i`.
     fn march_window(&self, i: usize) -> (usize, usize) {
         let seg = &self.segments[self.segment_of[i]];
@@ -270,6 +280,8 @@ mod tests {
         let total = antiderivative(1e7, q_low, c) - antiderivative(q[0], q_low, c);
         let mut march = 0.0;
         for i in 1..grid.len() {
+            let (before, own) = grid.march_step_split(&f, i);
+            assert!((before + own * f[i] - grid.march_step(&f, i)).abs() <= 1e-14 * total);
             march += grid.march_step(&f, i);
             let exact = antiderivative(q[i], q_low, c) - antiderivative(q[0], q_low, c);
             assert!(

@@ -71,6 +71,16 @@ impl Correction {
             Correction::WangMuser => 5.0 / 9.0 - 2.0 / 9.0 * p * p + 2.0 / 3.0 * p.powi(4),
         }
     }
+
+    /// `(s₀, s₂)` with `S = s₀ + s₂ P²` for the corrections of that form (`None`, `Linear`);
+    /// Wang-Müser's quartic has no such form and gives its value at `P = 1`, `(1, 0)`, which
+    /// callers must not use (the fast isothermal path excludes it).
+    fn local_coefficients(&self) -> (f64, f64) {
+        match *self {
+            Correction::None | Correction::WangMuser => (1.0, 0.0),
+            Correction::Linear { gamma } => (gamma, 1.0 - gamma),
+        }
+    }
 }
 
 /// Where the roughness spectrum is cut off at short wavelengths.
@@ -105,7 +115,11 @@ pub struct FlashOptions {
     /// Dwell time `t(q) = dwell_factor · π/(q v)`: the time a rubber element spends crossing
     /// a contact region of diameter `π/q` (half a wavelength) at speed `v`.
     pub dwell_factor: f64,
-    /// Convergence tolerance of the temperature at each scale, K.
+    /// Convergence tolerance of the temperature at each scale, K: `|F(T) − T|` of the
+    /// fixed point. Default 1e-5 K: against 1e-7 K it moves μ by 5e-8 (relative) at 1 m/s and
+    /// 1.4e-8 at 10 m/s (tread on sharp asphalt, 20 °C, 0.3 MPa), and the extrapolated guess
+    /// then satisfies it at the first evaluation on ~all scales (220 evaluations for 219
+    /// scales at 1 m/s, against 339 at 1e-7 K).
     pub tolerance: f64,
 }
 
@@ -114,7 +128,7 @@ impl Default for FlashOptions {
         Self {
             lateral_loss: true,
             dwell_factor: 1.0,
-            tolerance: 1e-7,
+            tolerance: 1e-5,
         }
     }
 }
@@ -228,9 +242,54 @@ struct Outcome {
     surface_temperature: f64,
 }
 
-/// The source of the angular integrals at the reference temperature,
-/// `(node i, ln ω) ↦ (A_loss, A_mod)` (or `(B_loss, B_mod)` for an anisotropic spectrum).
-type AngularSource<'a> = dyn Fn(usize, f64) -> Result<(f64, f64), FrictionError> + 'a;
+/// The time-temperature shift at one temperature.
+#[derive(Debug, Clone, Copy)]
+struct Shift {
+    /// `ln a_T`.
+    ln_a: f64,
+    /// `log₁₀ a_T`.
+    log10_a: f64,
+    /// `b_T`.
+    vertical: f64,
+}
+
+/// The state of a node of the march at a trial temperature.
+struct Trial {
+    /// The `G` integrand.
+    g_integrand: f64,
+    /// `G`.
+    g: f64,
+    /// `P = A/A₀`.
+    p: f64,
+    /// `S b_T A_loss`: the loss integral with the correction and the vertical shift.
+    loss: f64,
+}
+
+/// Which sums the march uses.
+#[derive(Debug, Clone, Copy)]
+enum Path<'a> {
+    /// Skipped near-cut-off nodes and, with a plan, the separable heat sums.
+    Fast(Option<&'a FlashPlan>),
+    /// Every node and the heat sums by definition.
+    Reference,
+}
+
+/// Work buffers of one evaluation, reused along a velocity sweep.
+#[derive(Debug, Default)]
+struct Scratch {
+    buffers: [Vec<f64>; 3],
+}
+
+impl Scratch {
+    /// Three zeroed buffers of length `n`.
+    fn buffers(&mut self, n: usize) -> [&mut [f64]; 3] {
+        self.buffers.each_mut().map(|b| {
+            b.clear();
+            b.resize(n, 0.0);
+            b.as_mut_slice()
+        })
+    }
+}
 
 /// What both constructors share: validated options, the grid, the cut-off, the shear law.
 struct Prepared {
@@ -464,16 +523,18 @@ impl PerssonModel {
         &self,
         conditions: &Conditions,
     ) -> Result<(FrictionResult, ScaleProfile), FrictionError> {
+        conditions.validate()?;
         let mut profile = ScaleProfile::default();
         let outcome = self.march(
             conditions,
             &self.grid,
             &self.q3c,
-            &self.fast_source(),
-            self.flash_plan.as_ref(),
+            |i, ln_omega| self.fast_angular(i, ln_omega),
+            Path::Fast(self.flash_plan.as_ref()),
+            &mut Scratch::default(),
             Some(&mut profile),
         )?;
-        Ok((self.result(conditions, outcome)?, profile))
+        Ok((self.result(conditions, outcome, None)?, profile))
     }
 
     /// The sliding direction θ (rad from the surface's x axis) for an anisotropic spectrum.
@@ -481,15 +542,6 @@ impl PerssonModel {
         match &self.spectrum {
             Spectrum::Isotropic { .. } => None,
             Spectrum::Anisotropic { direction, .. } => Some(*direction),
-        }
-    }
-
-    /// The angular integrals of the fast path: tables, or the precomputed directional sums.
-    fn fast_source(&self) -> impl Fn(usize, f64) -> Result<(f64, f64), FrictionError> + '_ {
-        let model = self.compound.modulus_model();
-        move |i, ln_omega| match &self.spectrum {
-            Spectrum::Isotropic { tables, .. } => tables.at_ln_omega(ln_omega, model),
-            Spectrum::Anisotropic { integrals, .. } => Ok(integrals.at(i, ln_omega, model)),
         }
     }
 
@@ -504,7 +556,9 @@ impl PerssonModel {
         let mut options = self.options.grid;
         options.points_per_decade *= refine.max(1.0);
         options.near_points_per_decade *= refine.max(1.0);
+        conditions.validate()?;
         let model = self.compound.modulus_model();
+        let scratch = &mut Scratch::default();
         let outcome = match &self.spectrum {
             Spectrum::Isotropic { psd, .. } => {
                 let grid = ScaleGrid::new(
@@ -521,7 +575,15 @@ impl PerssonModel {
                 .map_err(|e| FrictionError::Numerics(e.to_string()))?;
                 let source =
                     |_, ln_omega: f64| AngularTables::direct(&quadrature, ln_omega.exp(), model);
-                self.march(conditions, &grid, &q3c, &source, None, None)?
+                self.march(
+                    conditions,
+                    &grid,
+                    &q3c,
+                    source,
+                    Path::Reference,
+                    scratch,
+                    None,
+                )?
             }
             Spectrum::Anisotropic { psd, direction, .. } => {
                 let grid = ScaleGrid::new(
@@ -539,20 +601,35 @@ impl PerssonModel {
                     false,
                 )?;
                 let source = |i, ln_omega| Ok(integrals.at(i, ln_omega, model));
-                self.march(conditions, &grid, &q3c(&grid, None), &source, None, None)?
+                let q3c = q3c(&grid, None);
+                self.march(
+                    conditions,
+                    &grid,
+                    &q3c,
+                    source,
+                    Path::Reference,
+                    scratch,
+                    None,
+                )?
             }
         };
-        self.result(conditions, outcome)
+        self.result(conditions, outcome, None)
     }
 
+    /// The result from an outcome; `background` is the shift at `conditions.temperature`
+    /// where the caller has it (the shear law needs the shift at the surface temperature).
     fn result(
         &self,
         conditions: &Conditions,
         outcome: Outcome,
+        background: Option<Shift>,
     ) -> Result<FrictionResult, FrictionError> {
-        let log10_shift = self
-            .compound
-            .log10_shift_factor(outcome.surface_temperature)?;
+        let log10_shift = match background {
+            Some(shift) if outcome.surface_temperature == conditions.temperature => shift.log10_a,
+            _ => self
+                .compound
+                .log10_shift_factor(outcome.surface_temperature)?,
+        };
         let tau = self.shear.shear_stress(conditions.velocity, log10_shift);
         let mu_adhesion = tau * outcome.area_ratio / conditions.pressure;
         Ok(FrictionResult {
@@ -575,68 +652,94 @@ impl PerssonModel {
         })
     }
 
+    /// `(ln a_T, b_T)` and `log₁₀ a_T` of the compound at `temperature`.
+    fn shift_at(&self, temperature: f64) -> Result<Shift, FrictionError> {
+        let log10 = self.compound.log10_shift_factor(temperature)?;
+        let vertical = self
+            .compound
+            .vertical_shift()
+            .factor(temperature, self.compound.reference_temperature())
+            .map_err(|e| FrictionError::Material(e.into()))?;
+        Ok(Shift {
+            ln_a: log10 * LN_10,
+            log10_a: log10,
+            vertical,
+        })
+    }
+
+    /// The first node the fast paths evaluate, from `γ = dG/dx` at the cut-off
+    /// (`x = (q − q_L)/q_L`): the nodes of the near-cut-off segment below
+    /// `x = min(10⁻⁷, 10⁻⁶/γ)` are skipped. There `G ≈ γx ≤ 10⁻⁶`, so `P = 1` to rounding, and
+    /// the skipped width is below `10⁻⁷ q_L`: a relative contribution to `μ` and to the heat
+    /// sources below 10⁻⁷. The first evaluated node takes `G = G′(q)(q − q_L)`; the
+    /// reference path evaluates every node and so checks the skip.
+    fn first_active_node(&self, gamma: f64) -> usize {
+        let (q, cutoff) = (self.grid.wavevectors(), self.grid.cutoff());
+        let x_start = (1e-6 / gamma.max(f64::MIN_POSITIVE)).min(1e-7);
+        q.iter()
+            .position(|&x| x - cutoff >= x_start * cutoff)
+            .unwrap_or(0)
+            .min(q.len() - 2)
+    }
+
+    /// The angular integrals at node `i` of the fast path for the shifted `ln ω`, before the
+    /// vertical shift.
+    #[inline(always)]
+    fn fast_angular(&self, i: usize, ln_omega: f64) -> Result<(f64, f64), FrictionError> {
+        let model = self.compound.modulus_model();
+        match &self.spectrum {
+            Spectrum::Isotropic { tables, .. } => tables.at_ln_omega(ln_omega, model),
+            Spectrum::Anisotropic { integrals, .. } => Ok(integrals.at(i, ln_omega, model)),
+        }
+    }
+
     /// The march without flash heating and with a local correction factor (no recursion):
     /// the arithmetic of [`Self::march`] (tested to agree to 1e-7), reorganised into passes over the
     /// nodes that have no dependence between nodes except the running sums of `G` and `μ`,
     /// so that the processor pipelines the table lookups and `erf` evaluations.
-    fn isothermal(&self, c: &Conditions, tables: &AngularTables) -> Result<Outcome, FrictionError> {
-        c.validate()?;
+    fn isothermal(
+        &self,
+        c: &Conditions,
+        tables: &AngularTables,
+        shift: Shift,
+        scratch: &mut Scratch,
+    ) -> Result<Outcome, FrictionError> {
         let grid = &self.grid;
         let n = grid.len();
-        let q = grid.wavevectors();
-        let ln_q = grid.ln_wavevectors();
-        let plane_strain = self.compound.plane_strain_factor();
-        let inv_stress = plane_strain / c.pressure;
-        let log10 = self.compound.log10_shift_factor(c.temperature)?;
-        let b = self
-            .compound
-            .vertical_shift()
-            .factor(c.temperature, self.compound.reference_temperature())
-            .map_err(|e| FrictionError::Material(e.into()))?;
-        let offset = c.velocity.ln() + log10 * LN_10;
+        let (q, ln_q, q3c) = (grid.wavevectors(), grid.ln_wavevectors(), &self.q3c);
+        let inv_stress = self.compound.plane_strain_factor() / c.pressure;
+        let offset = c.velocity.ln() + shift.ln_a;
         let model = self.compound.modulus_model();
-        let mut loss = vec![0.0; n];
-        let mut g_integrand = vec![0.0; n];
-        let g_factor = b * b * inv_stress * inv_stress / 8.0;
-        // Skip the nodes of the near-cut-off segment where nothing happens: below
-        // x = (q − q_L)/q_L = min(1e-7, 1e-6/γ), with G ≈ γ x there, P = 1 to rounding and
-        // the skipped width below 1e-7 q_L (a relative contribution below 1e-7).
-        let (l0, sq0) = tables.at_ln_omega(ln_q[0] + offset, model)?;
-        let gamma = self.q3c[0] * sq0 * g_factor * grid.cutoff();
-        let x_start = (1e-6 / gamma.max(f64::MIN_POSITIVE)).min(1e-7);
-        let start = q
-            .iter()
-            .position(|&x| x - grid.cutoff() >= x_start * grid.cutoff())
-            .unwrap_or(0)
-            .min(n - 2);
+        let mu_factor = shift.vertical * inv_stress / 2.0;
+        let g_factor = (shift.vertical * inv_stress).powi(2) / 8.0;
+        let (_, squared) = tables.at_ln_omega(ln_q[0] + offset, model)?;
+        let start = self.first_active_node(q3c[0] * squared * g_factor * grid.cutoff());
+        // from three nodes below `start`, for the backward rule's window
         let window = start.saturating_sub(3);
-        loss[0] = b * l0;
-        g_integrand[0] = self.q3c[0] * sq0 * g_factor;
-        for i in window.max(1)..n {
-            let (l, sq) = tables.at_ln_omega(ln_q[i] + offset, model)?;
-            loss[i] = b * l;
-            g_integrand[i] = self.q3c[i] * sq * g_factor;
+        let [loss, integrand, g] = scratch.buffers(n);
+        for i in window..n {
+            let (l, squared) = tables.at_ln_omega(ln_q[i] + offset, model)?;
+            loss[i] = q3c[i] * l * mu_factor;
+            integrand[i] = q3c[i] * squared * g_factor;
         }
-        let mut g = vec![0.0; n];
-        g[start] = g_integrand[start] * (q[start] - grid.cutoff());
+        g[start] = integrand[start] * (q[start] - grid.cutoff());
         for i in start + 1..n {
-            g[i] = g[i - 1] + grid.march_step(&g_integrand, i);
+            g[i] = g[i - 1] + grid.march_step(integrand, i);
         }
-        let mut mu_integrand = vec![0.0; n];
-        let correction = self.options.correction;
+        // 1/(2√G) into `integrand` (a pass of its own, so that it vectorises), then P into
+        // `g` and the μ integrand, zero below `start`, into `integrand`
+        for (x, &g) in integrand[start..].iter_mut().zip(&g[start..]) {
+            *x = 0.5 / g.sqrt(); // G > 0
+        }
+        let (s0, s2) = self.options.correction.local_coefficients();
         for i in start..n {
             // erf(1/(2√G)) by the tabulated erf (3e-12 absolute; numerics::special)
-            let p = if g[i] <= 0.0 {
-                1.0
-            } else {
-                erf_fast(0.5 / g[i].sqrt())
-            };
-            mu_integrand[i] = self.q3c[i] * correction.factor(p) * p * loss[i] * inv_stress / 2.0;
-            g[i] = p; // reuse the buffer for P
+            let p = erf_fast(integrand[i]);
+            integrand[i] = (s0 + s2 * p * p) * p * loss[i];
+            g[i] = p;
         }
-        let mu = (start + 1..n)
-            .map(|i| grid.march_step(&mu_integrand, i))
-            .sum();
+        integrand[window..start].fill(0.0);
+        let mu = (start + 1..n).map(|i| grid.march_step(integrand, i)).sum();
         Ok(Outcome {
             mu_visc: mu,
             area_ratio: g[n - 1],
@@ -644,54 +747,54 @@ impl PerssonModel {
         })
     }
 
-    /// The march up the grid; see the module documentation. With flash heating, `flash_plan`
-    /// selects the fast heat sums ([`super::flash_march`]; `None`: by definition).
+    /// The march up the grid; see the module documentation. `path` chooses the fast sums
+    /// (skipped near-cut-off nodes, [`super::flash_march`]'s separable heat sums) or the
+    /// definitions; a `profile` makes the fast path evaluate every node.
     #[allow(clippy::too_many_arguments)]
-    fn march(
+    fn march<A>(
         &self,
         c: &Conditions,
         grid: &ScaleGrid,
         q3c: &[f64],
-        angular: &AngularSource<'_>,
-        flash_plan: Option<&FlashPlan>,
+        angular: A,
+        path: Path<'_>,
+        scratch: &mut Scratch,
         mut profile: Option<&mut ScaleProfile>,
-    ) -> Result<Outcome, FrictionError> {
-        c.validate()?;
+    ) -> Result<Outcome, FrictionError>
+    where
+        A: Fn(usize, f64) -> Result<(f64, f64), FrictionError>,
+    {
         let n = grid.len();
         let q = grid.wavevectors();
         let ln_q = grid.ln_wavevectors();
         let plane_strain = self.compound.plane_strain_factor();
         let inv_stress = plane_strain / c.pressure; // 1/((1−ν²)σ₀)
+        let g_factor = inv_stress * inv_stress / 8.0;
         let ln_v = c.velocity.ln();
-        let t_ref = self.compound.reference_temperature();
-        let shift = |t: f64| -> Result<(f64, f64), FrictionError> {
-            let log10 = self.compound.log10_shift_factor(t)?;
-            let b = self
-                .compound
-                .vertical_shift()
-                .factor(t, t_ref)
-                .map_err(|e| FrictionError::Material(e.into()))?;
-            Ok((log10 * LN_10, b))
-        };
-        let background = shift(c.temperature)?;
-        let wang_muser = matches!(self.options.correction, Correction::WangMuser);
+        let background = self.shift_at(c.temperature)?;
+        let correction = self.options.correction;
+        let wang_muser = matches!(correction, Correction::WangMuser);
+        let [g_integrand, mu_integrand, heat] = scratch.buffers(n);
 
-        let mut g_integrand = vec![0.0; n];
-        let mut mu_integrand = vec![0.0; n];
-        let mut heat = vec![0.0; n];
+        // the first node evaluated, and the G integrand at the background temperature on
+        // the backward rule's window below it
+        let start = match (&path, &profile) {
+            (Path::Fast(_), None) => {
+                let (_, squared) = angular(0, ln_q[0] + ln_v + background.ln_a)?;
+                let gamma = q3c[0] * background.vertical.powi(2) * squared * g_factor;
+                self.first_active_node(gamma * grid.cutoff())
+            }
+            _ => 0,
+        };
+        for i in start.saturating_sub(3)..start {
+            let (_, squared) = angular(i, ln_q[i] + ln_v + background.ln_a)?;
+            g_integrand[i] = q3c[i] * background.vertical.powi(2) * squared * g_factor;
+        }
         let mut g_previous = 0.0;
         let mut p_previous = 1.0;
         let mut mu = 0.0;
         let mut temperature = c.temperature;
 
-        // State at node i for a trial temperature: (G, P, S, mu integrand, heat source).
-        struct Node {
-            g: f64,
-            p: f64,
-            mu_integrand: f64,
-            g_integrand: f64,
-            heat: f64,
-        }
         let mut heat_sum = self.options.flash.map(|flash| {
             let th = self.thermal.expect("checked at construction");
             let setting = FlashSetting {
@@ -700,89 +803,96 @@ impl PerssonModel {
                 dwell_factor: flash.dwell_factor,
                 lateral_loss: flash.lateral_loss,
             };
-            HeatSum::new(grid, flash_plan, setting)
+            let plan = match path {
+                Path::Fast(plan) => plan,
+                Path::Reference => None,
+            };
+            (flash.tolerance, HeatSum::new(grid, plan, setting, start))
         });
         let mut solver = TemperatureSolver::default();
         let heat_factor = match self.thermal {
-            Some(th) => c.velocity / (th.density * th.heat_capacity),
+            Some(th) => c.velocity * plane_strain / (th.density * th.heat_capacity),
             None => 0.0,
         };
-        for i in 0..n {
-            let node = |(ln_at, b): (f64, f64),
-                        g_integrand: &mut [f64]|
-             -> Result<Node, FrictionError> {
-                let (loss, squared) = angular(i, ln_q[i] + ln_v + ln_at)?;
-                let (loss, squared) = (b * loss, b * b * squared);
-                let gi = q3c[i] * squared * inv_stress * inv_stress / 8.0;
-                g_integrand[i] = gi;
-                let step = if i == 0 {
-                    gi * (q[0] - grid.cutoff())
-                } else {
-                    grid.march_step(g_integrand, i)
-                };
+        for i in start..n {
+            // G before this node's own sample: G_i = base + w_i g_i
+            let (base, own_weight) = if i == start {
+                (0.0, q[i] - grid.cutoff())
+            } else {
+                let (before, w) = grid.march_step_split(g_integrand, i);
+                (g_previous + before, w)
+            };
+            let (u, q3c_g) = (ln_q[i] + ln_v, q3c[i] * g_factor);
+            // the state at node i for a trial temperature's shift
+            let node = |shift: Shift| -> Result<Trial, FrictionError> {
+                let (loss, squared) = angular(i, u + shift.ln_a)?;
+                let b = shift.vertical;
+                let g_integrand = q3c_g * b * b * squared;
+                let step = own_weight * g_integrand;
                 let (g, p) = if wang_muser {
                     // G_i = G_{i−1} + S(P_i) ΔG_i, solved by fixed point from P_{i−1}
+                    let full = base - g_previous + step;
                     let mut p = p_previous;
                     for _ in 0..200 {
-                        let next = area_erf(g_previous + self.options.correction.factor(p) * step);
+                        let next = area_erf(g_previous + correction.factor(p) * full);
                         if (next - p).abs() <= 1e-15 * next {
                             p = next;
                             break;
                         }
                         p = next;
                     }
-                    (g_previous + self.options.correction.factor(p) * step, p)
+                    (g_previous + correction.factor(p) * full, p)
                 } else {
-                    let g = g_previous + step;
-                    (g, area_erf(g))
+                    let g = base + step;
+                    // erf(1/(2√G)) by the tabulated erf (3e-12 absolute); G > 0
+                    (g, erf_fast(0.5 / g.sqrt()))
                 };
-                let s = self.options.correction.factor(p);
-                Ok(Node {
+                Ok(Trial {
+                    g_integrand,
                     g,
                     p,
-                    mu_integrand: q3c[i] * s * p * loss * inv_stress / 2.0,
-                    g_integrand: gi,
-                    heat: heat_factor * q3c[i] * q[i] * s * loss * plane_strain,
+                    loss: correction.factor(p) * b * loss,
                 })
             };
-            let state = match (self.options.flash, heat_sum.as_mut()) {
-                (Some(flash), Some(sum)) => {
+            let heat_per_loss = heat_factor * q3c[i] * q[i];
+            let trial = match heat_sum.as_mut() {
+                Some((tolerance, sum)) => {
                     // heat from the coarser scales (fixed), the kernel weight of this scale's own
                     // heat, and a guess of that heat extrapolated from the last two scales
-                    let (earlier, own) = sum.at_node(i, &heat);
-                    let predicted = match i {
+                    let (earlier, own) = sum.at_node(i, heat);
+                    let predicted = match i - start {
                         0 => 0.0,
-                        1 => heat[0],
+                        1 => heat[i - 1],
                         _ if heat[i - 2] > 0.0 => {
                             heat[i - 1] * (heat[i - 1] / heat[i - 2]).clamp(0.5, 2.0)
                         }
                         _ => heat[i - 1],
                     };
                     let guess = c.temperature + (earlier + own * predicted) / PI;
-                    let (t, state) =
-                        solver.solve(guess, c.temperature, flash.tolerance, |t: f64| {
-                            let state = node(shift(t)?, &mut g_integrand)?;
-                            Ok((c.temperature + (earlier + own * state.heat) / PI, state))
-                        })?;
+                    let (t, trial) = solver.solve(guess, c.temperature, *tolerance, |t: f64| {
+                        let trial = node(self.shift_at(t)?)?;
+                        let heat = heat_per_loss * trial.loss;
+                        Ok((c.temperature + (earlier + own * heat) / PI, trial))
+                    })?;
                     temperature = t;
-                    state
+                    trial
                 }
-                _ => node(background, &mut g_integrand)?,
+                None => node(background)?,
             };
-            g_integrand[i] = state.g_integrand;
-            mu_integrand[i] = state.mu_integrand;
-            heat[i] = state.heat;
-            if i > 0 {
-                mu += grid.march_step(&mu_integrand, i);
+            g_integrand[i] = trial.g_integrand;
+            mu_integrand[i] = q3c[i] * trial.loss * trial.p * inv_stress / 2.0;
+            heat[i] = heat_per_loss * trial.loss;
+            if i > start {
+                mu += grid.march_step(mu_integrand, i);
             }
-            g_previous = state.g;
-            p_previous = state.p;
+            g_previous = trial.g;
+            p_previous = trial.p;
             if let Some(p) = profile.as_deref_mut() {
                 p.wavevector.push(q[i]);
-                p.g.push(state.g);
-                p.area_ratio.push(state.p);
+                p.g.push(trial.g);
+                p.area_ratio.push(trial.p);
                 p.temperature.push(temperature);
-                p.dmu_dlnq.push(state.mu_integrand * q[i]);
+                p.dmu_dlnq.push(mu_integrand[i] * q[i]);
             }
         }
         Ok(Outcome {
@@ -832,22 +942,60 @@ impl FrictionModel for PerssonModel {
     }
 
     fn evaluate(&self, conditions: &Conditions) -> Result<FrictionResult, FrictionError> {
+        conditions.validate()?;
+        self.evaluate_with(conditions, None, &mut Scratch::default())
+    }
+
+    /// Shifts once for the temperature and reuses the work buffers along the sweep.
+    fn evaluate_velocities(
+        &self,
+        velocities: &[f64],
+        temperature: f64,
+        pressure: f64,
+    ) -> Result<Vec<FrictionResult>, FrictionError> {
+        Conditions::new(1.0, temperature, pressure).validate()?;
+        let shift = self.shift_at(temperature)?;
+        let mut scratch = Scratch::default();
+        velocities
+            .iter()
+            .map(|&v| {
+                let c = Conditions::new(v, temperature, pressure);
+                c.validate()?;
+                self.evaluate_with(&c, Some(shift), &mut scratch)
+            })
+            .collect()
+    }
+}
+
+impl PerssonModel {
+    /// One point on the fast path; `shift` is the background shift if the caller has it.
+    fn evaluate_with(
+        &self,
+        conditions: &Conditions,
+        shift: Option<Shift>,
+        scratch: &mut Scratch,
+    ) -> Result<FrictionResult, FrictionError> {
         let outcome = match &self.spectrum {
             Spectrum::Isotropic { tables, .. }
                 if self.options.flash.is_none()
                     && !matches!(self.options.correction, Correction::WangMuser) =>
             {
-                self.isothermal(conditions, tables)?
+                let shift = match shift {
+                    Some(s) => s,
+                    None => self.shift_at(conditions.temperature)?,
+                };
+                self.isothermal(conditions, tables, shift, scratch)?
             }
             _ => self.march(
                 conditions,
                 &self.grid,
                 &self.q3c,
-                &self.fast_source(),
-                self.flash_plan.as_ref(),
+                |i, ln_omega| self.fast_angular(i, ln_omega),
+                Path::Fast(self.flash_plan.as_ref()),
+                scratch,
                 None,
             )?,
         };
-        self.result(conditions, outcome)
+        self.result(conditions, outcome, shift)
     }
 }

@@ -18,7 +18,7 @@
 use crate::contact::persson::AngularQuadrature;
 use crate::friction::FrictionError;
 use crate::material::ModulusModel;
-use crate::numerics::interpolation::UniformHermite;
+use crate::numerics::interpolation::UniformHermitePair;
 
 /// Table range and density.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -44,8 +44,8 @@ impl Default for TableOptions {
 /// The angular integrals at the reference temperature, tabulated in `ln ω`.
 #[derive(Debug, Clone)]
 pub struct AngularTables {
-    loss: UniformHermite,
-    modulus_squared: UniformHermite,
+    /// `(A_loss, A_mod)`.
+    integrals: UniformHermitePair,
     ln_range: (f64, f64),
     quadrature: AngularQuadrature,
 }
@@ -76,8 +76,7 @@ impl AngularTables {
             squared.push(s);
         }
         Ok(Self {
-            loss: UniformHermite::smooth(u0, h, loss).map_err(numerics)?,
-            modulus_squared: UniformHermite::smooth(u0, h, squared).map_err(numerics)?,
+            integrals: UniformHermitePair::smooth(u0, h, loss, squared).map_err(numerics)?,
             ln_range: (u0, u1),
             quadrature,
         })
@@ -85,17 +84,28 @@ impl AngularTables {
 
     /// `(A_loss, A_mod)` at the reference temperature for `ln ω`; `model` is used outside
     /// the table.
-    #[inline]
+    #[inline(always)]
     pub fn at_ln_omega(
         &self,
         ln_omega: f64,
         model: &dyn ModulusModel,
     ) -> Result<(f64, f64), FrictionError> {
         if ln_omega >= self.ln_range.0 && ln_omega <= self.ln_range.1 {
-            Ok(self.loss.eval_pair_inside(&self.modulus_squared, ln_omega))
+            Ok(self.integrals.eval_inside(ln_omega))
         } else {
-            Self::direct(&self.quadrature, ln_omega.exp(), model)
+            self.outside(ln_omega, model)
         }
+    }
+
+    /// The rare evaluation outside the table, kept out of the hot loops.
+    #[cold]
+    #[inline(never)]
+    fn outside(
+        &self,
+        ln_omega: f64,
+        model: &dyn ModulusModel,
+    ) -> Result<(f64, f64), FrictionError> {
+        Self::direct(&self.quadrature, ln_omega.exp(), model)
     }
 
     /// The integrals by direct quadrature (no table).

@@ -237,20 +237,29 @@ fn fast_path_agrees_with_reference() {
 }
 
 #[test]
-fn isothermal_fast_path_equals_the_general_march() {
-    // evaluate() takes the pass-organised path without flash heating; profile() the general
-    // march. Same arithmetic except that the fast path starts the near-cut-off segment where
-    // P(q) is still 1 to rounding (a skipped width below 1e-7 q_L).
-    let m = model(tabulated_compound(), road(), PerssonOptions::default());
-    for v in [1e-7, 1e-3, 0.3, 30.0] {
-        let c = Conditions::new(v, 303.15, 2e5);
-        let (a, b) = (m.evaluate(&c).unwrap(), m.profile(&c).unwrap().0);
-        assert!(
-            (a.mu / b.mu - 1.0).abs() < 1e-7 && (a.area_ratio / b.area_ratio - 1.0).abs() < 1e-7,
-            "v = {v}: {} vs {}",
-            a.mu,
-            b.mu
-        );
+fn fast_paths_equal_the_general_march() {
+    // evaluate() takes the pass-organised path without flash heating and the march with the
+    // separable heat sums with it; profile() the general march over every node. Same
+    // arithmetic except that the fast paths start the near-cut-off segment where P(q) is
+    // still 1 to rounding (a skipped width below 1e-7 q_L, with its heat sources).
+    for flash in [None, Some(FlashOptions::default())] {
+        let options = PerssonOptions {
+            flash,
+            ..Default::default()
+        };
+        let m = model(tabulated_compound(), road(), options);
+        for v in [1e-7, 1e-3, 0.3, 30.0] {
+            let c = Conditions::new(v, 303.15, 2e5);
+            let (a, b) = (m.evaluate(&c).unwrap(), m.profile(&c).unwrap().0);
+            assert!(
+                (a.mu / b.mu - 1.0).abs() < 1e-7
+                    && (a.area_ratio / b.area_ratio - 1.0).abs() < 1e-7,
+                "flash {}, v = {v}: {} vs {}",
+                flash.is_some(),
+                a.mu,
+                b.mu
+            );
+        }
     }
 }
 
