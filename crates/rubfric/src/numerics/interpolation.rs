@@ -421,11 +421,12 @@ impl UniformHermitePair {
         )
     }
 
-    /// `(a(t), b(t))` for `t` inside the domain (clamped to it otherwise).
+    /// `(a(t), b(t))` for `t` inside the domain, which the caller checks (outside it, the
+    /// cubic of the end cell, extended).
     #[inline(always)]
     pub fn eval_inside(&self, t: f64) -> (f64, f64) {
         let n = self.nodes.len();
-        let u = ((t - self.x0) * self.inv_h).clamp(0.0, (n - 1) as f64);
+        let u = (t - self.x0) * self.inv_h;
         let k = (u as usize).min(n - 2);
         let s = u - k as f64;
         let (p, q) = (&self.nodes[k], &self.nodes[k + 1]);
@@ -530,6 +531,27 @@ mod tests {
             let t = -4.0 + 0.0137 * k as f64;
             assert!((general.eval(t) - uniform.eval(t)).abs() < 1e-13, "t = {t}");
         }
+    }
+
+    #[test]
+    fn pair_equals_its_two_tables() {
+        // the interleaved pair is the same interpolation as two separate smooth tables
+        let (x0, h) = (-3.0, 0.125);
+        let a: Vec<f64> = (0..60).map(|k| (x0 + h * k as f64).sin()).collect();
+        let b: Vec<f64> = (0..60).map(|k| (0.3 * (x0 + h * k as f64)).exp()).collect();
+        let pair = UniformHermitePair::smooth(x0, h, a.clone(), b.clone()).unwrap();
+        let (ta, tb) = (
+            UniformHermite::smooth(x0, h, a).unwrap(),
+            UniformHermite::smooth(x0, h, b).unwrap(),
+        );
+        let (lo, hi) = pair.domain();
+        assert_eq!((lo, hi), ta.domain());
+        for k in 0..=1000 {
+            let t = lo + (hi - lo) * k as f64 / 1000.0;
+            let (u, v) = pair.eval_inside(t);
+            assert!((u - ta.eval(t)).abs() < 1e-15 && (v - tb.eval(t)).abs() < 1e-15);
+        }
+        assert!(UniformHermitePair::smooth(x0, h, vec![1.0; 6], vec![1.0; 7]).is_err());
     }
 
     #[test]

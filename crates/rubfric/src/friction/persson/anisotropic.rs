@@ -216,8 +216,10 @@ impl DirectionalIntegrals {
     }
 
     /// `(B_loss, B_mod)` at grid node `i` for `ln ω = ln(q_i v a_T)`, at the reference
-    /// temperature (the caller applies the vertical shift `b_T`, `b_T²`).
-    #[inline]
+    /// temperature (the caller applies the vertical shift `b_T`, `b_T²`). Not inlined: a
+    /// loop over the node's angular rule, whose call costs nothing beside it, and which would
+    /// otherwise swell the isotropic march it shares a closure with.
+    #[inline(never)]
     pub fn at(&self, i: usize, ln_omega: f64, model: &dyn ModulusModel) -> (f64, f64) {
         let (mut loss, mut squared) = (0.0, 0.0);
         for &(c, ln_c, weight) in &self.nodes[self.offsets[i]..self.offsets[i + 1]] {

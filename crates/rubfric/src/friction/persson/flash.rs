@@ -87,8 +87,16 @@ pub fn kernel(q_source: f64, lateral: f64, t: f64, d: f64) -> f64 {
     (2.0 * PI * q_source / d) * (steady - (-xb * xb).exp() * transient)
 }
 
-/// Degree of the polynomial in `r = q'/q` of [`SeparableKernel`].
-pub const SEPARABLE_DEGREE: usize = 15;
+/// Degree of the polynomial in `r = q'/q` of [`SeparableKernel`]. 11: the Chebyshev error
+/// falls as `(2 + √3)^{−(n+1)}` = 1.4e-7 at n = 11 (measured 2.7e-7, [`SEPARABLE_ACCURACY`]),
+/// well inside what the temperature needs — a relative error ε of the kernel moves `T_q − T₀`
+/// by ε(T_q − T₀), 3e-6 K for a 10 K rise against the solver's 1e-5 K tolerance — and each
+/// degree costs a multiply-add per node in four places of the march (degree 15 gave 2.4e-9
+/// at 16 % more instructions per flash point).
+pub const SEPARABLE_DEGREE: usize = 11;
+/// Largest relative error of [`SeparableKernel`] against [`kernel`] (measured 2.74e-7 over
+/// `β` from 1e-6 to 1e6 and `r` in (0, 1]; test `separable_kernel_matches_the_closed_form`).
+pub const SEPARABLE_ACCURACY: f64 = 3e-7;
 /// Number of coefficients of [`SeparableKernel`] (`SEPARABLE_DEGREE + 1`).
 pub const SEPARABLE_TERMS: usize = SEPARABLE_DEGREE + 1;
 
@@ -114,7 +122,7 @@ const TABLE_DENSITY: f64 = 64.0;
 /// polynomial convergence, `(2 + √3)^{−n}`), so
 ///
 /// ```text
-/// K(r, β) ≈ Σ_{n=0}^{15} c_n(β) rⁿ,
+/// K(r, β) ≈ Σ_{n=0}^{11} c_n(β) rⁿ,
 /// ```
 ///
 /// and a sum over sources `Σ_k f_k K(q_k/q, β)` becomes `Σ_n c_n q^{−n} Σ_k f_k q_kⁿ`: a
@@ -122,15 +130,16 @@ const TABLE_DENSITY: f64 = 64.0;
 ///
 /// * `β < 10⁻³`: the Taylor series `erfcx(x) = Σ (−x)ⁿ/Γ(1 + n/2)` integrated term by term,
 ///   `c_n = (−2β)ⁿ J_n(β)/Γ(1 + n/2)`, `J_n = ∫₀¹ τ^{n/2} e^{−β²τ} dτ` (an alternating series
-///   with falling terms: truncation below `(2β)¹⁶ < 1e-43`);
-/// * `10⁻³ ≤ β < 6.5`: the Chebyshev interpolant in `r` at 16 points of [`kernel`], tabulated
+///   with falling terms: truncation below `(2β)¹² < 1e-32`);
+/// * `10⁻³ ≤ β < 6.5`: the Chebyshev interpolant in `r` at 12 points of [`kernel`], tabulated
 ///   times `1 + β²` on a uniform grid in `ln β` (64 per unit) and interpolated by cubic Hermite polynomials
 ///   with fourth-order slopes (interpolating the coefficients interpolates `K(r, ·)` itself);
 /// * `β ≥ 6.5`: the Chebyshev interpolant of the steady state `1/(1 + 2r)`, over `β²`.
 ///
 /// Largest relative error against [`kernel`], measured over `β` from 1e-6 to 1e6 and
-/// `r` in (0, 1]: 2.4e-9 (test `separable_kernel_matches_the_closed_form`: below 3e-9); the
-/// monomial coefficients stay below 300 `K(0, β)`, so rounding costs nothing visible.
+/// `r` in (0, 1]: 2.74e-7, the polynomial's own error (test
+/// `separable_kernel_matches_the_closed_form`: below [`SEPARABLE_ACCURACY`]); the monomial
+/// coefficients stay below 300 `K(0, β)`, so rounding costs nothing visible.
 #[derive(Debug, Clone)]
 pub struct SeparableKernel {
     /// `ln β` of the first table node.
@@ -155,7 +164,7 @@ pub fn separable_kernel() -> &'static SeparableKernel {
 }
 
 /// Monomial coefficients (in `r`) of the polynomial interpolating `f` at the Chebyshev
-/// points of the first kind on `[0, 1]`, `r_k = (1 + cos(π(k + ½)/n))/2`, `n = 16`: the
+/// points of the first kind on `[0, 1]`, `r_k = (1 + cos(π(k + ½)/n))/2`, `n = 12`: the
 /// Chebyshev coefficients by the discrete cosine sum, then `T_j(2r − 1)` expanded by its
 /// recurrence (integer coefficients, exact in floating point).
 fn chebyshev_monomials(f: impl Fn(f64) -> f64) -> [f64; SEPARABLE_TERMS] {
@@ -408,7 +417,10 @@ mod tests {
                 worst = worst.max((approx / exact - 1.0).abs());
             }
         }
-        assert!(worst < 3e-9, "largest relative error {worst:.2e}");
+        assert!(
+            worst < SEPARABLE_ACCURACY,
+            "largest relative error {worst:.2e}"
+        );
     }
 
     #[test]
@@ -425,7 +437,10 @@ mod tests {
         let c = sk.coefficients_at(beta);
         for r in [0.0, 0.3, 0.5, 1.0] {
             let steady = 1.0 / (beta * beta * (1.0 + 2.0 * r));
-            assert!(close(polynomial(&c, r), steady, 2e-9), "r = {r}");
+            assert!(
+                close(polynomial(&c, r), steady, SEPARABLE_ACCURACY),
+                "r = {r}"
+            );
         }
     }
 }

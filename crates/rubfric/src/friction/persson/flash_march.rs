@@ -19,7 +19,7 @@
 //!   per node (`M_n(i) = (q_{i−1}/q_i)ⁿ (M_n(i−1) + W_{i−1} H_{i−1})`), plus the few nodes
 //!   whose partial weight `w^{(i)}_k` still differs from `W_k` (the end of the rule in the
 //!   current segment), evaluated from the same polynomial. O(N) per μ point; agrees with the
-//!   direct sum to the kernel's 3e-9 (test `separable_sum_equals_the_direct_sum`).
+//!   direct sum to the kernel's accuracy, 3e-7 (test `separable_sum_equals_the_direct_sum`).
 //!
 //! [`TemperatureSolver`] then solves `T_i = F(T_i)` by a secant iteration that remembers the
 //! slope of `F` from the node before.
@@ -42,7 +42,7 @@ pub struct FlashPlan {
     /// `k < i` whose partial weight differs from the final one.
     first: Vec<usize>,
     corrections: Vec<(usize, [f64; SEPARABLE_TERMS])>,
-    /// `(q_{i−1}/q_i)ⁿ`, `n = 0..16` (unused at node 0).
+    /// `(q_{i−1}/q_i)ⁿ`, `n = 0..SEPARABLE_TERMS` (unused at node 0).
     decay: Vec<[f64; SEPARABLE_TERMS]>,
 }
 
@@ -82,26 +82,20 @@ impl FlashPlan {
     }
 }
 
-/// `Σ aₙ bₙ` in eight interleaved partial sums (independent lanes, so that the sum
-/// vectorises and its latency is not that of sixteen dependent additions).
+/// `Σ aₙ bₙ` in four interleaved partial sums (independent lanes, so that the sum
+/// vectorises and its latency is not that of a chain of dependent additions).
 #[inline]
 fn dot(a: &[f64; SEPARABLE_TERMS], b: &[f64; SEPARABLE_TERMS]) -> f64 {
-    let mut lanes = [0.0; 8];
-    for (chunk_a, chunk_b) in a.chunks_exact(8).zip(b.chunks_exact(8)) {
-        for l in 0..8 {
+    let mut lanes = [0.0; 4];
+    for (chunk_a, chunk_b) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
+        for l in 0..4 {
             lanes[l] += chunk_a[l] * chunk_b[l];
         }
     }
-    let quad = [
-        lanes[0] + lanes[4],
-        lanes[1] + lanes[5],
-        lanes[2] + lanes[6],
-        lanes[3] + lanes[7],
-    ];
-    (quad[0] + quad[2]) + (quad[1] + quad[3])
+    (lanes[0] + lanes[2]) + (lanes[1] + lanes[3])
 }
 
-/// `a rⁿ`, `n = 0..16`.
+/// `a rⁿ`, `n = 0..SEPARABLE_TERMS`.
 fn powers(a: f64, r: f64) -> [f64; SEPARABLE_TERMS] {
     let mut p = [a; SEPARABLE_TERMS];
     for n in 1..SEPARABLE_TERMS {
@@ -337,6 +331,7 @@ impl TemperatureSolver {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::friction::persson::flash::SEPARABLE_ACCURACY;
     use crate::friction::persson::grid::GridOptions;
 
     /// A smooth heat profile, growing like the sources of a self-affine surface (∝ q^1.4).
@@ -371,11 +366,11 @@ mod tests {
                     // relative to the total, E_i + σ_i H_i (E_0 = 0)
                     let total = e_ref + s_ref * h[i];
                     assert!(
-                        (e - e_ref).abs() <= 2e-8 * total,
+                        (e - e_ref).abs() <= SEPARABLE_ACCURACY * total,
                         "v = {v}, start {start}, node {i}: {e} vs {e_ref}"
                     );
                     assert!(
-                        (s / s_ref - 1.0).abs() < 1e-8,
+                        (s / s_ref - 1.0).abs() < SEPARABLE_ACCURACY,
                         "v = {v}, node {i}: {s} vs {s_ref}"
                     );
                 }

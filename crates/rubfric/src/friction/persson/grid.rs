@@ -55,9 +55,10 @@ pub struct ScaleGrid {
     segments: Vec<Segment>,
     /// Segment of each node for marching (a shared node counts as the end of the earlier one).
     segment_of: Vec<usize>,
-    /// Precomputed [`ScaleGrid::march_step`] weights: first sample index and up to four
-    /// weights (zero-padded), per node (`march[0]` unused).
-    march: Vec<(usize, [f64; 4])>,
+    /// Precomputed [`ScaleGrid::march_step`] weights of the samples `f[i−3..=i]` at node `i`
+    /// (zero for the samples outside the rule's window; `march[0]` unused; at `i < 3` the
+    /// weight of `f[k]` is `march[i][k + 3 − i]`).
+    march: Vec<[f64; 4]>,
     cutoff: f64,
 }
 
@@ -140,7 +141,7 @@ impl ScaleGrid {
             cutoff: q_low,
         };
         // Precompute the backward rule's weights at every node (applying it to unit vectors).
-        let mut march = vec![(0, [0.0; 4])];
+        let mut march = vec![[0.0; 4]];
         let mut basis = vec![0.0; grid.len()];
         for i in 1..grid.len() {
             let (first, count) = grid.march_window(i);
@@ -150,7 +151,12 @@ impl ScaleGrid {
                 *w = grid.march_step_generic(&basis, i);
                 basis[first + m] = 0.0;
             }
-            march.push((first, weights));
+            // right-aligned: the sample first + m sits at slot first + m + 3 − i
+            let mut aligned = [0.0; 4];
+            for (m, w) in weights.iter().enumerate().take(count) {
+                aligned[first + m + 3 - i] = *w;
+            }
+            march.push(aligned);
         }
         grid.march = march;
         grid
@@ -185,9 +191,8 @@ impl ScaleGrid {
     /// rule in the segment's variable): the step of a march up the grid. `i ≥ 1`.
     #[inline]
     pub fn march_step(&self, f: &[f64], i: usize) -> f64 {
-        let (first, w) = &self.march[i];
-        let window = &f[*first..=i];
-        window.iter().zip(w).map(|(a, b)| a * b).sum()
+        let (before, own) = self.march_step_split(f, i);
+        before + own * f[i]
     }
 
     /// [`Self::march_step`] split into the part from the samples before node `i` and the
@@ -195,9 +200,14 @@ impl ScaleGrid {
     /// still being solved for. `i ≥ 1`.
     #[inline]
     pub fn march_step_split(&self, f: &[f64], i: usize) -> (f64, f64) {
-        let (first, w) = &self.march[i];
-        let before = f[*first..i].iter().zip(w).map(|(a, b)| a * b).sum();
-        (before, w[i - first])
+        let w = &self.march[i];
+        let before = if i >= 3 {
+            let x = &f[i - 3..i];
+            (x[0] * w[0] + x[1] * w[1]) + x[2] * w[2]
+        } else {
+            (0..i).map(|k| f[k] * w[k + 3 - i]).sum()
+        };
+        (before, w[3])
     }
 
     /// First sample index and count of the backward rule's window at node `i`.
