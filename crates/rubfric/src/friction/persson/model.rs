@@ -194,6 +194,25 @@ const REFERENCE_RULE: AngularRule = AngularRule {
     s_min: 1e-15,
 };
 
+/// The head of the isothermal path: below `x = (q − q_L)/q_L = min(10⁻³, 10⁻³/γ)`, with
+/// `γ = dG/dx` at the cut-off, `G ≤ 10⁻³` (to 1e-3 of itself: `G` is linear in `x` there), so
+/// `P = 1` to rounding (`erfc(15.8) < 10⁻¹⁰⁰`) and the integrands are smooth functions of `q`
+/// on the scale of `q_L`; the path integrates `[q_L, q_start]` in closed form by
+/// [`head_rule`] instead of marching the ~30 nodes of the near-cut-off segment there (whose
+/// log-spaced grid exists to resolve a drop of `P` that cannot happen below `G = 10⁻³`).
+const ISOTHERMAL_HEAD: f64 = 1e-3;
+
+/// Gauss-Legendre rule on `[0, 1]` of the isothermal head (3 points: exact to degree 5; over a
+/// relative width of at most 1e-3 the error is below 1e-15 of the head's integral).
+fn head_rule() -> &'static [(f64, f64)] {
+    use std::sync::OnceLock;
+    static RULE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
+    RULE.get_or_init(|| {
+        let grid = crate::numerics::quadrature::GaussLegendre::new(3).grid(&[0.0, 1.0]);
+        grid.points.into_iter().zip(grid.weights).collect()
+    })
+}
+
 /// The roughness spectrum of a prepared model with what its angular integrals need.
 #[derive(Debug, Clone)]
 enum Spectrum {
@@ -281,10 +300,10 @@ struct Scratch {
 }
 
 impl Scratch {
-    /// Three zeroed buffers of length `n`.
+    /// Three buffers of length `n`, holding whatever the last evaluation left (callers
+    /// write every entry they read).
     fn buffers(&mut self, n: usize) -> [&mut [f64]; 3] {
         self.buffers.each_mut().map(|b| {
-            b.clear();
             b.resize(n, 0.0);
             b.as_mut_slice()
         })
@@ -667,17 +686,21 @@ impl PerssonModel {
         })
     }
 
-    /// The first node the fast paths evaluate, from `γ = dG/dx` at the cut-off
+    /// The first node the flash march evaluates, from `γ = dG/dx` at the cut-off
     /// (`x = (q − q_L)/q_L`): the nodes of the near-cut-off segment below
     /// `x = min(10⁻⁷, 10⁻⁶/γ)` are skipped. There `G ≈ γx ≤ 10⁻⁶`, so `P = 1` to rounding, and
     /// the skipped width is below `10⁻⁷ q_L`: a relative contribution to `μ` and to the heat
     /// sources below 10⁻⁷. The first evaluated node takes `G = G′(q)(q − q_L)`; the
     /// reference path evaluates every node and so checks the skip.
     fn first_active_node(&self, gamma: f64) -> usize {
+        self.first_node_above((1e-6 / gamma.max(f64::MIN_POSITIVE)).min(1e-7))
+    }
+
+    /// The first node with `(q − q_L)/q_L ≥ x` (at most the last but one).
+    fn first_node_above(&self, x: f64) -> usize {
         let (q, cutoff) = (self.grid.wavevectors(), self.grid.cutoff());
-        let x_start = (1e-6 / gamma.max(f64::MIN_POSITIVE)).min(1e-7);
         q.iter()
-            .position(|&x| x - cutoff >= x_start * cutoff)
+            .position(|&q| q - cutoff >= x * cutoff)
             .unwrap_or(0)
             .min(q.len() - 2)
     }
@@ -696,10 +719,12 @@ impl PerssonModel {
     /// The march without flash heating and with a local correction factor (no recursion):
     /// the arithmetic of [`Self::march`] (tested to agree to 1e-7), reorganised into passes over the
     /// nodes that have no dependence between nodes except the running sums of `G` and `μ`,
-    /// so that the processor pipelines the table lookups and `erf` evaluations.
+    /// so that the processor pipelines the table lookups and `erf` evaluations; the head of
+    /// the near-cut-off segment, where `P = 1`, by a Gauss rule ([`ISOTHERMAL_HEAD`]).
     fn isothermal(
         &self,
         c: &Conditions,
+        psd: &dyn IsotropicPsd,
         tables: &AngularTables,
         shift: Shift,
         scratch: &mut Scratch,
@@ -713,7 +738,20 @@ impl PerssonModel {
         let mu_factor = shift.vertical * inv_stress / 2.0;
         let g_factor = (shift.vertical * inv_stress).powi(2) / 8.0;
         let (_, squared) = tables.at_ln_omega(ln_q[0] + offset, model)?;
-        let start = self.first_active_node(q3c[0] * squared * g_factor * grid.cutoff());
+        let gamma = q3c[0] * squared * g_factor * grid.cutoff();
+        let start = self.first_node_above(ISOTHERMAL_HEAD.min(ISOTHERMAL_HEAD / gamma));
+        let (s0, s2) = self.options.correction.local_coefficients();
+        // the head [q_L, q_start], where G ≤ 1e-3 and so P = 1 to rounding: both integrals
+        // by Gauss-Legendre in q (the integrands are smooth on the scale of q_L)
+        let (mut g_head, mut mu_head) = (0.0, 0.0);
+        let (a, width) = (grid.cutoff(), q[start] - grid.cutoff());
+        for &(t, w) in head_rule() {
+            let x = a + width * t;
+            let (l, squared) = tables.at_ln_omega(x.ln() + offset, model)?;
+            let q3c_x = x * x * x * psd.psd(x) * w * width;
+            g_head += q3c_x * squared * g_factor;
+            mu_head += q3c_x * l * mu_factor;
+        }
         // from three nodes below `start`, for the backward rule's window
         let window = start.saturating_sub(3);
         let [loss, integrand, g] = scratch.buffers(n);
@@ -722,24 +760,28 @@ impl PerssonModel {
             loss[i] = q3c[i] * l * mu_factor;
             integrand[i] = q3c[i] * squared * g_factor;
         }
-        g[start] = integrand[start] * (q[start] - grid.cutoff());
+        g[start] = g_head;
         for i in start + 1..n {
             g[i] = g[i - 1] + grid.march_step(integrand, i);
         }
         // 1/(2√G) into `integrand` (a pass of its own, so that it vectorises), then P into
-        // `g` and the μ integrand, zero below `start`, into `integrand`
+        // `g` and the μ integrand into `integrand` (P = 1 on the window below `start`)
         for (x, &g) in integrand[start..].iter_mut().zip(&g[start..]) {
             *x = 0.5 / g.sqrt(); // G > 0
         }
-        let (s0, s2) = self.options.correction.local_coefficients();
         for i in start..n {
             // erf(1/(2√G)) by the tabulated erf (3e-12 absolute; numerics::special)
             let p = erf_fast(integrand[i]);
             integrand[i] = (s0 + s2 * p * p) * p * loss[i];
             g[i] = p;
         }
-        integrand[window..start].fill(0.0);
-        let mu = (start + 1..n).map(|i| grid.march_step(integrand, i)).sum();
+        for i in window..start {
+            integrand[i] = (s0 + s2) * loss[i];
+        }
+        let mu = (s0 + s2) * mu_head
+            + (start + 1..n)
+                .map(|i| grid.march_step(integrand, i))
+                .sum::<f64>();
         Ok(Outcome {
             mu_visc: mu,
             area_ratio: g[n - 1],
@@ -775,7 +817,6 @@ impl PerssonModel {
         let correction = self.options.correction;
         let wang_muser = matches!(correction, Correction::WangMuser);
         let [g_integrand, mu_integrand, heat] = scratch.buffers(n);
-
         // the first node evaluated, and the G integrand at the background temperature on
         // the backward rule's window below it
         let start = match (&path, &profile) {
@@ -786,6 +827,10 @@ impl PerssonModel {
             }
             _ => 0,
         };
+        // below it no heat and no μ integrand (both are read by the heat sums and the
+        // backward rule)
+        heat[..start].fill(0.0);
+        mu_integrand[..start].fill(0.0);
         for i in start.saturating_sub(3)..start {
             let (_, squared) = angular(i, ln_q[i] + ln_v + background.ln_a)?;
             g_integrand[i] = q3c[i] * background.vertical.powi(2) * squared * g_factor;
@@ -976,7 +1021,7 @@ impl PerssonModel {
         scratch: &mut Scratch,
     ) -> Result<FrictionResult, FrictionError> {
         let outcome = match &self.spectrum {
-            Spectrum::Isotropic { tables, .. }
+            Spectrum::Isotropic { psd, tables }
                 if self.options.flash.is_none()
                     && !matches!(self.options.correction, Correction::WangMuser) =>
             {
@@ -984,7 +1029,7 @@ impl PerssonModel {
                     Some(s) => s,
                     None => self.shift_at(conditions.temperature)?,
                 };
-                self.isothermal(conditions, tables, shift, scratch)?
+                self.isothermal(conditions, psd.as_ref(), tables, shift, scratch)?
             }
             _ => self.march(
                 conditions,
