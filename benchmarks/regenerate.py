@@ -152,9 +152,10 @@ def comparison_section(lines):
         f"({c.get('ratio_formula', float('nan')):.0f}x); against the faster baseline that "
         f"interpolates a modulus table {ok(c['ratio'] >= 1000)} ({c['ratio']:.0f}x). rubfric's "
         f"advantage there is its angular tables (computed once per compound, in the preparation "
-        f"time, not in the curve); the rubfric curve itself was measured at 0.515 ms on a less "
-        f"loaded machine against {fmt_time(c['rubfric'])} here, so the ratios under this load "
-        f"are the lower ones.",
+        f"time, not in the curve); NumPy's vectorised table lookups are the stronger "
+        f"baseline. Both sides ran in the same run, so the ratio holds for this load; the "
+        f"rubfric curve's figure here ({fmt_time(c['rubfric'])}) comes from the in-process "
+        f"example binary, not from criterion.",
     ]
     chk = s["check"]
     lines += [

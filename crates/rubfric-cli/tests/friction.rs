@@ -135,8 +135,10 @@ fn sweep_profile_and_json() {
             "dmu_dlnq"
         ]
     );
+    // (the profile marches every scale; the point's fast path skips the near-cut-off scales
+    // where P = 1, which the engine bounds at 1e-7 relative: measured 1.2e-13 here)
     let last = scale_rows.last().unwrap();
-    assert!((last[2] - rows[0]["area_ratio"].as_f64().unwrap()).abs() < 1e-15);
+    assert!((last[2] / rows[0]["area_ratio"].as_f64().unwrap() - 1.0).abs() < 1e-7);
     assert!((last[3] - rows[0]["flash_temperature_k"].as_f64().unwrap()).abs() < 1e-12);
     assert!(
         scale_rows

@@ -192,6 +192,30 @@ fn flash_heating_raises_temperature_with_q_and_lowers_friction_at_high_speed() {
     assert!((r_slow.mu / cold.evaluate(&slow).unwrap().mu - 1.0).abs() < 1e-3);
 }
 
+/// μ and A/A₀ of the fast path within 1e-4 of the reference path (4× denser grid, finer
+/// angular rule, heat sums by definition) at 20 °C and 0.3 MPa for each of `velocities`.
+fn assert_fast_path_agrees(m: &PerssonModel, velocities: &[f64], what: &str) {
+    for &v in velocities {
+        let c = Conditions::new(v, T_REF, 3e5);
+        let fast = m.evaluate(&c).unwrap();
+        let reference = m.evaluate_reference(&c, 4.0).unwrap();
+        let err = (fast.mu / reference.mu - 1.0).abs();
+        assert!(
+            err < 1e-4,
+            "{what}, v = {v}: {} vs {} ({err:.1e})",
+            fast.mu,
+            reference.mu
+        );
+        let err_a = (fast.area_ratio / reference.area_ratio - 1.0).abs();
+        assert!(
+            err_a < 1e-4,
+            "{what}, v = {v}: area {} vs {}",
+            fast.area_ratio,
+            reference.area_ratio
+        );
+    }
+}
+
 /// The fast path against the reference path (4× denser grid, direct angular quadrature on a
 /// finer rule), over compounds, surfaces and speeds from 1e-8 to 100 m/s.
 #[test]
@@ -212,26 +236,8 @@ fn fast_path_agrees_with_reference() {
                 ..Default::default()
             };
             let m = model(compound.clone(), psd.clone(), options);
-            for v in [1e-8, 1e-4, 1e-2, 1.0, 100.0] {
-                let c = Conditions::new(v, T_REF, 3e5);
-                let fast = m.evaluate(&c).unwrap();
-                let reference = m.evaluate_reference(&c, 4.0).unwrap();
-                let err = (fast.mu / reference.mu - 1.0).abs();
-                assert!(
-                    err < 1e-4,
-                    "{name}, flash {}, v = {v}: {} vs {} ({err:.1e})",
-                    flash.is_some(),
-                    fast.mu,
-                    reference.mu
-                );
-                let err_a = (fast.area_ratio / reference.area_ratio - 1.0).abs();
-                assert!(
-                    err_a < 1e-4,
-                    "{name}, v = {v}: area {} vs {}",
-                    fast.area_ratio,
-                    reference.area_ratio
-                );
-            }
+            let what = format!("{name}, flash {}", flash.is_some());
+            assert_fast_path_agrees(&m, &[1e-8, 1e-4, 1e-2, 1.0, 100.0], &what);
         }
     }
 }
@@ -361,20 +367,8 @@ mod anisotropic {
                 ..Default::default()
             };
             let m = stretched(6.0, 0.5, o);
-            for v in [1e-8, 1e-3, 1.0, 100.0] {
-                let c = Conditions::new(v, T_REF, 3e5);
-                let fast = m.evaluate(&c).unwrap();
-                let reference = m.evaluate_reference(&c, 4.0).unwrap();
-                let err = (fast.mu / reference.mu - 1.0).abs();
-                assert!(
-                    err < 1e-4,
-                    "flash {}, v = {v}: {} vs {} ({err:.1e})",
-                    flash.is_some(),
-                    fast.mu,
-                    reference.mu
-                );
-                assert!((fast.area_ratio / reference.area_ratio - 1.0).abs() < 1e-4);
-            }
+            let what = format!("stretched, flash {}", flash.is_some());
+            assert_fast_path_agrees(&m, &[1e-8, 1e-3, 1.0, 100.0], &what);
         }
     }
 }
