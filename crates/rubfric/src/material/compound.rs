@@ -163,21 +163,42 @@ impl Compound {
         Ok(self.shift.log10_shift_factor(temperature)?)
     }
 
+    /// The horizontal and vertical shifts at `temperature` (K), without `a_T` itself (no
+    /// power of ten): what the friction models' loops over frequency need.
+    ///
+    /// ```
+    /// use rubfric::material::builtin;
+    /// let c = builtin::compound("sbr_tread").unwrap();
+    /// let at_reference = c.shift_at(c.reference_temperature()).unwrap();
+    /// assert_eq!((at_reference.log10_a, at_reference.vertical), (0.0, 1.0));
+    /// let warm = c.shift_at(c.reference_temperature() + 20.0).unwrap();
+    /// assert!(warm.log10_a < 0.0); // warmer rubber relaxes faster: a_T < 1
+    /// assert!((warm.ln_a - warm.log10_a * std::f64::consts::LN_10).abs() < 1e-15);
+    /// ```
+    pub fn shift_at(&self, temperature: f64) -> Result<TemperatureShift, MaterialError> {
+        let log10_a = self.shift.log10_shift_factor(temperature)?;
+        let vertical = self
+            .vertical_shift
+            .factor(temperature, self.reference_temperature())?;
+        Ok(TemperatureShift {
+            log10_a,
+            ln_a: log10_a * std::f64::consts::LN_10,
+            vertical,
+        })
+    }
+
     /// The modulus at a fixed temperature, with `a_T` and `b_T` evaluated once: the form to
     /// use in loops over frequency.
     pub fn at_temperature(
         &self,
         temperature: f64,
     ) -> Result<ModulusAtTemperature<'_>, MaterialError> {
-        let log10_shift = self.shift.log10_shift_factor(temperature)?;
-        let vertical = self
-            .vertical_shift
-            .factor(temperature, self.reference_temperature())?;
+        let shift = self.shift_at(temperature)?;
         Ok(ModulusAtTemperature {
             model: self.modulus.as_ref(),
-            shift_factor: 10f64.powf(log10_shift),
-            log10_shift,
-            vertical,
+            shift_factor: 10f64.powf(shift.log10_a),
+            log10_shift: shift.log10_a,
+            vertical: shift.vertical,
             temperature,
         })
     }
@@ -194,6 +215,18 @@ impl Compound {
     pub fn modulus(&self, omega: f64, temperature: f64) -> Result<ComplexModulus, MaterialError> {
         Ok(self.at_temperature(temperature)?.modulus(omega))
     }
+}
+
+/// The time-temperature shift of a compound at one temperature ([`Compound::shift_at`]):
+/// `E*(ω, T) = b_T E*(a_T ω, T_ref)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TemperatureShift {
+    /// `log₁₀ a_T`.
+    pub log10_a: f64,
+    /// `ln a_T`.
+    pub ln_a: f64,
+    /// `b_T`.
+    pub vertical: f64,
 }
 
 /// A compound's modulus at one temperature (see [`Compound::at_temperature`]).

@@ -31,7 +31,7 @@ mod zener;
 pub use complex_modulus::{plane_strain_factor, shear_to_young, ComplexModulus};
 pub use compound::{
     AdhesionParameters, Compound, KluppelAdhesion, ModulusAtTemperature, PerssonShear,
-    ThermalProperties,
+    TemperatureShift, ThermalProperties,
 };
 pub use error::MaterialError;
 pub use havriliak_negami::HavriliakNegami;

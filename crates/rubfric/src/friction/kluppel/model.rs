@@ -61,7 +61,7 @@ use crate::friction::shear::ShearLaw;
 use crate::friction::{
     Conditions, Contribution, Diagnostic, FrictionError, FrictionModel, FrictionResult,
 };
-use crate::material::{Compound, ModulusModel};
+use crate::material::{Compound, ModulusModel, TemperatureShift};
 use crate::numerics::interpolation::{Pchip, UniformHermite, UniformHermitePair};
 use crate::numerics::quadrature::{adaptive, AdaptiveOptions, GaussLegendre};
 use std::f64::consts::{LN_10, PI};
@@ -246,14 +246,6 @@ pub struct KluppelState {
     pub mu_adhesion: f64,
 }
 
-/// The temperature-dependent part of an evaluation: `ln a_T`, `log₁₀ a_T` and `b_T`.
-#[derive(Debug, Clone, Copy)]
-struct Shift {
-    ln_a: f64,
-    log10_a: f64,
-    b: f64,
-}
-
 impl KluppelHeinrichModel {
     /// Prepares the model: the modulus and GW tables and the adhesion law.
     pub fn new(
@@ -311,20 +303,6 @@ impl KluppelHeinrichModel {
     /// The compound.
     pub fn compound(&self) -> &Compound {
         &self.compound
-    }
-
-    fn shift(&self, temperature: f64) -> Result<Shift, FrictionError> {
-        let log10_a = self.compound.log10_shift_factor(temperature)?;
-        let b = self
-            .compound
-            .vertical_shift()
-            .factor(temperature, self.compound.reference_temperature())
-            .map_err(|e| FrictionError::Material(e.into()))?;
-        Ok(Shift {
-            ln_a: log10_a * LN_10,
-            log10_a,
-            b,
-        })
     }
 
     /// `∫ ω E''(ω) S(ω) dω` over `[ω_min, ω_max]` split at `ω_c`, as `(total, micro part)`,
@@ -389,13 +367,13 @@ impl KluppelHeinrichModel {
     /// The full state at `conditions` (fast path).
     pub fn state(&self, conditions: &Conditions) -> Result<KluppelState, FrictionError> {
         conditions.validate()?;
-        let shift = self.shift(conditions.temperature)?;
+        let shift = self.compound.shift_at(conditions.temperature)?;
         self.state_at(&shift, conditions.velocity, conditions.pressure)
     }
 
     fn state_at(
         &self,
-        shift: &Shift,
+        shift: &TemperatureShift,
         velocity: f64,
         pressure: f64,
     ) -> Result<KluppelState, FrictionError> {
@@ -403,7 +381,7 @@ impl KluppelHeinrichModel {
         let plane_strain = self.compound.plane_strain_factor();
         let at = |ln_omega: f64| self.moduli.at(ln_omega + shift.ln_a, model);
         let star = |omega: f64| -> Result<f64, ContactError> {
-            let e = shift.b * at(omega.ln()).1 * plane_strain;
+            let e = shift.vertical * at(omega.ln()).1 * plane_strain;
             if e > 0.0 && e.is_finite() {
                 Ok(e)
             } else {
@@ -440,7 +418,7 @@ impl KluppelHeinrichModel {
         let ratio = star(omega_min).map_err(contact)? / star(omega_max).map_err(contact)?;
         let area = area_ratio(&self.surface, f1, ratio, lambda).map_err(contact)?;
         let penetration = self.surface.summit_height_std * f1 / f0;
-        let loss = |ln_omega: f64| shift.b * at(ln_omega).0;
+        let loss = |ln_omega: f64| shift.vertical * at(ln_omega).0;
         let (integral, micro) = self.spectrum_integral(
             velocity,
             omega_min,
@@ -474,7 +452,7 @@ impl KluppelHeinrichModel {
         conditions: &Conditions,
     ) -> Result<KluppelState, FrictionError> {
         conditions.validate()?;
-        let shift = self.shift(conditions.temperature)?;
+        let shift = self.compound.shift_at(conditions.temperature)?;
         let at_t = self.compound.at_temperature(conditions.temperature)?;
         let (v, p) = (conditions.velocity, conditions.pressure);
         let mut c = solve_contact(
@@ -589,7 +567,7 @@ impl FrictionModel for KluppelHeinrichModel {
         pressure: f64,
     ) -> Result<Vec<FrictionResult>, FrictionError> {
         Conditions::new(1.0, temperature, pressure).validate()?;
-        let shift = self.shift(temperature)?;
+        let shift = self.compound.shift_at(temperature)?;
         velocities
             .iter()
             .map(|&v| {

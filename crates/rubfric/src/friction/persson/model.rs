@@ -37,11 +37,11 @@ use crate::friction::shear::ShearLaw;
 use crate::friction::{
     Conditions, Contribution, Diagnostic, FrictionError, FrictionModel, FrictionResult, ScaleTable,
 };
-use crate::material::{Compound, ThermalProperties};
+use crate::material::{Compound, TemperatureShift, ThermalProperties};
 use crate::numerics::special::erf_fast;
 use crate::surface::anisotropic::{AngularMean, AnisotropicPsd};
 use crate::surface::IsotropicPsd;
-use std::f64::consts::{LN_10, PI};
+use std::f64::consts::PI;
 use std::sync::Arc;
 
 /// The correction factor `S(q)` of the friction integral (physics.md §2.3).
@@ -259,17 +259,6 @@ struct Outcome {
     mu_visc: f64,
     area_ratio: f64,
     surface_temperature: f64,
-}
-
-/// The time-temperature shift at one temperature.
-#[derive(Debug, Clone, Copy)]
-struct Shift {
-    /// `ln a_T`.
-    ln_a: f64,
-    /// `log₁₀ a_T`.
-    log10_a: f64,
-    /// `b_T`.
-    vertical: f64,
 }
 
 /// The state of a node of the march at a trial temperature.
@@ -641,7 +630,7 @@ impl PerssonModel {
         &self,
         conditions: &Conditions,
         outcome: Outcome,
-        background: Option<Shift>,
+        background: Option<TemperatureShift>,
     ) -> Result<FrictionResult, FrictionError> {
         let log10_shift = match background {
             Some(shift) if outcome.surface_temperature == conditions.temperature => shift.log10_a,
@@ -668,21 +657,6 @@ impl PerssonModel {
                 name: "flash_temperature_k",
                 value: outcome.surface_temperature,
             }],
-        })
-    }
-
-    /// `(ln a_T, b_T)` and `log₁₀ a_T` of the compound at `temperature`.
-    fn shift_at(&self, temperature: f64) -> Result<Shift, FrictionError> {
-        let log10 = self.compound.log10_shift_factor(temperature)?;
-        let vertical = self
-            .compound
-            .vertical_shift()
-            .factor(temperature, self.compound.reference_temperature())
-            .map_err(|e| FrictionError::Material(e.into()))?;
-        Ok(Shift {
-            ln_a: log10 * LN_10,
-            log10_a: log10,
-            vertical,
         })
     }
 
@@ -726,7 +700,7 @@ impl PerssonModel {
         c: &Conditions,
         psd: &dyn IsotropicPsd,
         tables: &AngularTables,
-        shift: Shift,
+        shift: TemperatureShift,
         scratch: &mut Scratch,
     ) -> Result<Outcome, FrictionError> {
         let grid = &self.grid;
@@ -813,7 +787,7 @@ impl PerssonModel {
         let inv_stress = plane_strain / c.pressure; // 1/((1−ν²)σ₀)
         let g_factor = inv_stress * inv_stress / 8.0;
         let ln_v = c.velocity.ln();
-        let background = self.shift_at(c.temperature)?;
+        let background = self.compound.shift_at(c.temperature)?;
         let correction = self.options.correction;
         let wang_muser = matches!(correction, Correction::WangMuser);
         let [g_integrand, mu_integrand, heat] = scratch.buffers(n);
@@ -869,7 +843,7 @@ impl PerssonModel {
             };
             let (u, q3c_g) = (ln_q[i] + ln_v, q3c[i] * g_factor);
             // the state at node i for a trial temperature's shift
-            let node = |shift: Shift| -> Result<Trial, FrictionError> {
+            let node = |shift: TemperatureShift| -> Result<Trial, FrictionError> {
                 let (loss, squared) = angular(i, u + shift.ln_a)?;
                 let b = shift.vertical;
                 let g_integrand = q3c_g * b * b * squared;
@@ -915,7 +889,7 @@ impl PerssonModel {
                     };
                     let guess = c.temperature + (earlier + own * predicted) / PI;
                     let (t, trial) = solver.solve(guess, c.temperature, *tolerance, |t: f64| {
-                        let trial = node(self.shift_at(t)?)?;
+                        let trial = node(self.compound.shift_at(t)?)?;
                         let heat = heat_per_loss * trial.loss;
                         Ok((c.temperature + (earlier + own * heat) / PI, trial))
                     })?;
@@ -999,7 +973,7 @@ impl FrictionModel for PerssonModel {
         pressure: f64,
     ) -> Result<Vec<FrictionResult>, FrictionError> {
         Conditions::new(1.0, temperature, pressure).validate()?;
-        let shift = self.shift_at(temperature)?;
+        let shift = self.compound.shift_at(temperature)?;
         let mut scratch = Scratch::default();
         velocities
             .iter()
@@ -1017,7 +991,7 @@ impl PerssonModel {
     fn evaluate_with(
         &self,
         conditions: &Conditions,
-        shift: Option<Shift>,
+        shift: Option<TemperatureShift>,
         scratch: &mut Scratch,
     ) -> Result<FrictionResult, FrictionError> {
         let outcome = match &self.spectrum {
@@ -1027,7 +1001,7 @@ impl PerssonModel {
             {
                 let shift = match shift {
                     Some(s) => s,
-                    None => self.shift_at(conditions.temperature)?,
+                    None => self.compound.shift_at(conditions.temperature)?,
                 };
                 self.isothermal(conditions, psd.as_ref(), tables, shift, scratch)?
             }
