@@ -14,7 +14,7 @@
 //! * [`HeatSum::Direct`], the definition: one kernel per earlier node, O(N²) per μ point.
 //!   The reference path uses it, as an independent check of the fast one.
 //! * [`HeatSum::Separable`] (with lateral loss): the kernel as a polynomial in `q_k/q_i`
-//!   ([`SeparableKernel`]), so that `E_i = π t_i K₀(β_i) Σ_n ĉ_n(β_i) M_n(i)` with the running
+//!   ([`super::flash::SeparableKernel`]), so that `E_i = π t_i K₀(β_i) Σ_n ĉ_n(β_i) M_n(i)` with the running
 //!   moments `M_n(i) = Σ_{k<i} W_k H_k (q_k/q_i)ⁿ` of the final weights `W_k`, updated in O(1)
 //!   per node (`M_n(i) = (q_{i−1}/q_i)ⁿ (M_n(i−1) + W_{i−1} H_{i−1})`), plus the few nodes
 //!   whose partial weight `w^{(i)}_k` still differs from `W_k` (the end of the rule in the

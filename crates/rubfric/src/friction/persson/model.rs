@@ -19,7 +19,15 @@
 //! `q' ≤ q` (physics.md §2.5, "march upward in q"). `T_i` needs the heat sources of all
 //! earlier nodes: O(N) running moments of a separable form of the kernel on the fast path,
 //! O(N²) kernel evaluations on the reference path ([`super::flash_march`]); without flash
-//! heating the cost is O(N) table lookups.
+//! heating the cost is O(N) table lookups, organised in passes (`isothermal`).
+//!
+//! **Fast paths.** Both skip the start of the near-cut-off segment, where `P = 1` to
+//! rounding: the flash march below `(q − q_L)/q_L = min(10⁻⁷, 10⁻⁶/γ)` (a contribution
+//! below 1e-7), the isothermal passes below `min(10⁻³, 10⁻³/γ)`, integrated there by a Gauss
+//! rule (`ISOTHERMAL_HEAD`); `γ = dG/dx` at the cut-off. [`PerssonModel::profile`] and the
+//! reference path march every node, and the tests hold the fast paths to them. A velocity
+//! sweep ([`FrictionModel::evaluate_velocities`]) shifts once per temperature and reuses its
+//! work buffers.
 //!
 //! **Anisotropic spectra.** With `C(q, φ)` ([`PerssonModel::anisotropic`]) the angular
 //! integrals carry the spectrum and the sliding direction θ ([`super::anisotropic`]):
