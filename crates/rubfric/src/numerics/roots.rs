@@ -34,7 +34,13 @@ impl<F: Fn(f64) -> f64> CostFunction for Scalar<F> {
 }
 
 /// Root of `f` in `[lower, upper]`, where `f(lower)` and `f(upper)` differ in sign (or one
-/// is zero). `tolerance` is relative in `x` (absolute near zero).
+/// is zero). `tolerance` is absolute in `x`: argmin's `BrentRoot` stops when the bracket is
+/// below `2ε|x| + tolerance/2`, so it is relative only at the level of rounding (a root of
+/// order 1e-9 asked with `tolerance` 1e-10 comes back 0.8 % off). For a root far from order
+/// one, scale `x` or solve in `ln x` ([`brent_log`]). Callers that do neither: the JKR
+/// radius in metres (`contact::adhesion`) and the Prony retardation rates in 1/s
+/// (`material::prony`), where [`DEFAULT_TOLERANCE`] is below 1e-7 of the root for radii
+/// above 1 µm and retardation times below 10⁶ s.
 ///
 /// ```
 /// use rubfric::numerics::roots::brent;
