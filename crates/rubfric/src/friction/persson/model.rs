@@ -81,12 +81,12 @@ impl Correction {
     }
 
     /// `(s₀, s₂)` with `S = s₀ + s₂ P²` for the corrections of that form (`None`, `Linear`);
-    /// Wang-Müser's quartic has no such form and gives its value at `P = 1`, `(1, 0)`, which
-    /// callers must not use (the fast isothermal path excludes it).
-    fn local_coefficients(&self) -> (f64, f64) {
+    /// `None` for Wang-Müser's, which also enters the contact-area recursion.
+    fn quadratic_coefficients(&self) -> Option<(f64, f64)> {
         match *self {
-            Correction::None | Correction::WangMuser => (1.0, 0.0),
-            Correction::Linear { gamma } => (gamma, 1.0 - gamma),
+            Correction::None => Some((1.0, 0.0)),
+            Correction::Linear { gamma } => Some((gamma, 1.0 - gamma)),
+            Correction::WangMuser => None,
         }
     }
 }
@@ -540,17 +540,19 @@ impl PerssonModel {
         conditions: &Conditions,
     ) -> Result<(FrictionResult, ScaleProfile), FrictionError> {
         conditions.validate()?;
+        let shift = self.compound.shift_at(conditions.temperature)?;
         let mut profile = ScaleProfile::default();
         let outcome = self.march(
             conditions,
             &self.grid,
             &self.q3c,
             |i, ln_omega| self.fast_angular(i, ln_omega),
+            shift,
             Path::Fast(self.flash_plan.as_ref()),
             &mut Scratch::default(),
             Some(&mut profile),
         )?;
-        Ok((self.result(conditions, outcome, None)?, profile))
+        Ok((self.result(conditions, outcome, shift)?, profile))
     }
 
     /// The sliding direction θ (rad from the surface's x axis) for an anisotropic spectrum.
@@ -574,6 +576,7 @@ impl PerssonModel {
         options.near_points_per_decade *= refine.max(1.0);
         conditions.validate()?;
         let model = self.compound.modulus_model();
+        let shift = self.compound.shift_at(conditions.temperature)?;
         let scratch = &mut Scratch::default();
         let outcome = match &self.spectrum {
             Spectrum::Isotropic { psd, .. } => {
@@ -596,6 +599,7 @@ impl PerssonModel {
                     &grid,
                     &q3c,
                     source,
+                    shift,
                     Path::Reference,
                     scratch,
                     None,
@@ -623,28 +627,30 @@ impl PerssonModel {
                     &grid,
                     &q3c,
                     source,
+                    shift,
                     Path::Reference,
                     scratch,
                     None,
                 )?
             }
         };
-        self.result(conditions, outcome, None)
+        self.result(conditions, outcome, shift)
     }
 
     /// The result from an outcome; `background` is the shift at `conditions.temperature`
-    /// where the caller has it (the shear law needs the shift at the surface temperature).
+    /// (the shear law needs the shift at the surface temperature, which is that one without
+    /// flash heating).
     fn result(
         &self,
         conditions: &Conditions,
         outcome: Outcome,
-        background: Option<TemperatureShift>,
+        background: TemperatureShift,
     ) -> Result<FrictionResult, FrictionError> {
-        let log10_shift = match background {
-            Some(shift) if outcome.surface_temperature == conditions.temperature => shift.log10_a,
-            _ => self
-                .compound
-                .log10_shift_factor(outcome.surface_temperature)?,
+        let log10_shift = if outcome.surface_temperature == conditions.temperature {
+            background.log10_a
+        } else {
+            self.compound
+                .log10_shift_factor(outcome.surface_temperature)?
         };
         let tau = self.shear.shear_stress(conditions.velocity, log10_shift);
         let mu_adhesion = tau * outcome.area_ratio / conditions.pressure;
@@ -709,6 +715,7 @@ impl PerssonModel {
         psd: &dyn IsotropicPsd,
         tables: &AngularTables,
         shift: TemperatureShift,
+        (s0, s2): (f64, f64),
         scratch: &mut Scratch,
     ) -> Result<Outcome, FrictionError> {
         let grid = &self.grid;
@@ -722,7 +729,6 @@ impl PerssonModel {
         let (_, squared) = tables.at_ln_omega(ln_q[0] + offset, model)?;
         let gamma = q3c[0] * squared * g_factor * grid.cutoff();
         let start = self.first_node_above(ISOTHERMAL_HEAD.min(ISOTHERMAL_HEAD / gamma));
-        let (s0, s2) = self.options.correction.local_coefficients();
         // the head [q_L, q_start], where G ≤ 1e-3 and so P = 1 to rounding: both integrals
         // by Gauss-Legendre in q (the integrands are smooth on the scale of q_L)
         let (mut g_head, mut mu_head) = (0.0, 0.0);
@@ -771,7 +777,8 @@ impl PerssonModel {
         })
     }
 
-    /// The march up the grid; see the module documentation. `path` chooses the fast sums
+    /// The march up the grid; see the module documentation. `background` is the compound's
+    /// shift at `c.temperature`; `path` chooses the fast sums
     /// (skipped near-cut-off nodes, [`super::flash_march`]'s separable heat sums) or the
     /// definitions; a `profile` makes the fast path evaluate every node.
     #[allow(clippy::too_many_arguments)]
@@ -781,6 +788,7 @@ impl PerssonModel {
         grid: &ScaleGrid,
         q3c: &[f64],
         angular: A,
+        background: TemperatureShift,
         path: Path<'_>,
         scratch: &mut Scratch,
         mut profile: Option<&mut ScaleProfile>,
@@ -795,7 +803,6 @@ impl PerssonModel {
         let inv_stress = plane_strain / c.pressure; // 1/((1−ν²)σ₀)
         let g_factor = inv_stress * inv_stress / 8.0;
         let ln_v = c.velocity.ln();
-        let background = self.compound.shift_at(c.temperature)?;
         let correction = self.options.correction;
         let wang_muser = matches!(correction, Correction::WangMuser);
         let [g_integrand, mu_integrand, heat] = scratch.buffers(n);
@@ -970,7 +977,8 @@ impl FrictionModel for PerssonModel {
 
     fn evaluate(&self, conditions: &Conditions) -> Result<FrictionResult, FrictionError> {
         conditions.validate()?;
-        self.evaluate_with(conditions, None, &mut Scratch::default())
+        let shift = self.compound.shift_at(conditions.temperature)?;
+        self.evaluate_with(conditions, shift, &mut Scratch::default())
     }
 
     /// Shifts once for the temperature and reuses the work buffers along the sweep.
@@ -988,36 +996,31 @@ impl FrictionModel for PerssonModel {
             .map(|&v| {
                 let c = Conditions::new(v, temperature, pressure);
                 c.validate()?;
-                self.evaluate_with(&c, Some(shift), &mut scratch)
+                self.evaluate_with(&c, shift, &mut scratch)
             })
             .collect()
     }
 }
 
 impl PerssonModel {
-    /// One point on the fast path; `shift` is the background shift if the caller has it.
+    /// One point on the fast path; `shift` is the compound's shift at the temperature.
     fn evaluate_with(
         &self,
         conditions: &Conditions,
-        shift: Option<TemperatureShift>,
+        shift: TemperatureShift,
         scratch: &mut Scratch,
     ) -> Result<FrictionResult, FrictionError> {
-        let outcome = match &self.spectrum {
-            Spectrum::Isotropic { psd, tables }
-                if self.options.flash.is_none()
-                    && !matches!(self.options.correction, Correction::WangMuser) =>
-            {
-                let shift = match shift {
-                    Some(s) => s,
-                    None => self.compound.shift_at(conditions.temperature)?,
-                };
-                self.isothermal(conditions, psd.as_ref(), tables, shift, scratch)?
+        let quadratic = self.options.correction.quadratic_coefficients();
+        let outcome = match (&self.spectrum, quadratic) {
+            (Spectrum::Isotropic { psd, tables }, Some(s)) if self.options.flash.is_none() => {
+                self.isothermal(conditions, psd.as_ref(), tables, shift, s, scratch)?
             }
             _ => self.march(
                 conditions,
                 &self.grid,
                 &self.q3c,
                 |i, ln_omega| self.fast_angular(i, ln_omega),
+                shift,
                 Path::Fast(self.flash_plan.as_ref()),
                 scratch,
                 None,
