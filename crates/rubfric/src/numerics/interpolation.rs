@@ -13,6 +13,13 @@
 
 use super::NumericsError;
 
+/// The cell `⌊u⌋` of a uniform table, clamped to `0..=last` (`u` in cell units; `NaN` gives
+/// 0). Through `i64`: Rust's saturating `f64 as usize` costs about twice the instructions of
+/// `f64 as i64` on x86-64, which counts in the hot loops.
+#[inline(always)]
+pub fn cell_index(u: f64, last: usize) -> usize {
+    (u as i64).clamp(0, last as i64) as usize
+}
 /// What an interpolant returns outside its data range.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Extrapolation {
@@ -356,7 +363,7 @@ impl UniformHermite {
         let n = self.y.len();
         let u = (t - self.x0) * self.inv_h;
         if u >= 0.0 && u <= (n - 1) as f64 {
-            let k = (u as usize).min(n - 2);
+            let k = cell_index(u, n - 2);
             let s = u - k as f64;
             let (y0, y1, m0, m1) = (self.y[k], self.y[k + 1], self.m[k], self.m[k + 1]);
             // Hermite basis in Horner form
@@ -427,7 +434,7 @@ impl UniformHermitePair {
     pub fn eval_inside(&self, t: f64) -> (f64, f64) {
         let n = self.nodes.len();
         let u = (t - self.x0) * self.inv_h;
-        let k = (u as usize).min(n - 2);
+        let k = cell_index(u, n - 2);
         let s = u - k as f64;
         let (p, q) = (&self.nodes[k], &self.nodes[k + 1]);
         let cubic = |y0: f64, m0: f64, y1: f64, m1: f64| {

@@ -9,25 +9,52 @@ use std::sync::OnceLock;
 
 const ERF_MAX: f64 = 6.0;
 const ERF_STEP: f64 = 1.0 / 256.0;
+/// Nodes of the erf table: `x_k = k h`, `k = 0..=ERF_MAX/h`.
+const ERF_NODES: usize = (ERF_MAX / ERF_STEP) as usize + 1;
 
-struct ErfTable {
+/// The table of [`erf_fast`]: fetch it once with [`ErfTable::get`] outside a hot loop and
+/// call [`ErfTable::erf`] inside it (the free function looks the table up at every call).
+pub struct ErfTable {
     /// `(erf(x_k), h erf'(x_k))`, `x_k = k h`, `erf'(x) = (2/√π) e^{−x²}` (interleaved: one
-    /// cache line per cell)
-    nodes: Vec<[f64; 2]>,
+    /// cache line per cell; a fixed length, so that the cell index needs no bounds check)
+    nodes: Box<[[f64; 2]; ERF_NODES]>,
 }
 
-fn erf_table() -> &'static ErfTable {
-    static TABLE: OnceLock<ErfTable> = OnceLock::new();
-    TABLE.get_or_init(|| {
-        let n = (ERF_MAX / ERF_STEP) as usize + 1;
-        let nodes = (0..n)
-            .map(|k| {
+impl ErfTable {
+    /// The table, built on first use.
+    #[inline]
+    pub fn get() -> &'static ErfTable {
+        static TABLE: OnceLock<ErfTable> = OnceLock::new();
+        TABLE.get_or_init(|| {
+            let mut nodes = Box::new([[0.0; 2]; ERF_NODES]);
+            for (k, node) in nodes.iter_mut().enumerate() {
                 let x = k as f64 * ERF_STEP;
-                [libm::erf(x), ERF_STEP * 2.0 / PI.sqrt() * (-x * x).exp()]
-            })
-            .collect();
-        ErfTable { nodes }
-    })
+                *node = [libm::erf(x), ERF_STEP * 2.0 / PI.sqrt() * (-x * x).exp()];
+            }
+            ErfTable { nodes }
+        })
+    }
+
+    /// `erf(x)`, as [`erf_fast`].
+    #[inline(always)]
+    pub fn erf(&self, x: f64) -> f64 {
+        let a = x.abs();
+        let value = if a >= ERF_MAX {
+            1.0
+        } else if a < ERF_STEP {
+            let x2 = a * a;
+            2.0 / PI.sqrt() * a * (1.0 - x2 / 3.0 + x2 * x2 / 10.0)
+        } else {
+            let u = a * (1.0 / ERF_STEP);
+            // u < ERF_MAX/h = ERF_NODES − 1; the bound only lets the compiler drop the checks
+            let k = crate::numerics::interpolation::cell_index(u, ERF_NODES - 2);
+            let s = u - k as f64;
+            let ([y0, m0], [y1, m1]) = (self.nodes[k], self.nodes[k + 1]);
+            let d = y1 - y0;
+            y0 + s * (m0 + s * (3.0 * d - 2.0 * m0 - m1 + s * (m0 + m1 - 2.0 * d)))
+        };
+        value.copysign(x)
+    }
 }
 
 /// `erf(x)` for `x ≥ 0` by cubic Hermite interpolation with exact derivatives on a grid of
@@ -38,22 +65,7 @@ fn erf_table() -> &'static ErfTable {
 /// Persson model's loop. Negative `x` is mirrored.
 #[inline(always)]
 pub fn erf_fast(x: f64) -> f64 {
-    let a = x.abs();
-    let value = if a >= ERF_MAX {
-        1.0
-    } else if a < ERF_STEP {
-        let x2 = a * a;
-        2.0 / PI.sqrt() * a * (1.0 - x2 / 3.0 + x2 * x2 / 10.0)
-    } else {
-        let t = erf_table();
-        let u = a * (1.0 / ERF_STEP);
-        let k = u as usize;
-        let s = u - k as f64;
-        let ([y0, m0], [y1, m1]) = (t.nodes[k], t.nodes[k + 1]);
-        let d = y1 - y0;
-        y0 + s * (m0 + s * (3.0 * d - 2.0 * m0 - m1 + s * (m0 + m1 - 2.0 * d)))
-    };
-    value.copysign(x)
+    ErfTable::get().erf(x)
 }
 
 #[cfg(test)]

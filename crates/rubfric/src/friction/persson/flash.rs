@@ -250,7 +250,7 @@ impl SeparableKernel {
         if u < 0.0 {
             return self.taylor(beta_squared.sqrt());
         }
-        let j = u as usize;
+        let j = crate::numerics::interpolation::cell_index(u, self.value.len() - 1);
         if j + 1 >= self.value.len() {
             let inv = 1.0 / beta_squared;
             return self.steady.map(|c| c * inv);

@@ -59,6 +59,9 @@ pub struct ScaleGrid {
     /// (zero for the samples outside the rule's window; `march[0]` unused; at `i < 3` the
     /// weight of `f[k]` is `march[i][k + 3 − i]`).
     march: Vec<[f64; 4]>,
+    /// `Σ_i` of the [`ScaleGrid::march_step`] weights of `f[k]` over every step `i ≥ 1` that
+    /// reads it (`i = k..=k + 3`): the weight of `f[k]` in [`ScaleGrid::integral_from`].
+    march_total: Vec<f64>,
     cutoff: f64,
 }
 
@@ -138,6 +141,7 @@ impl ScaleGrid {
             segments,
             segment_of,
             march: Vec::new(),
+            march_total: Vec::new(),
             cutoff: q_low,
         };
         // Precompute the backward rule's weights at every node (applying it to unit vectors).
@@ -158,6 +162,10 @@ impl ScaleGrid {
             }
             march.push(aligned);
         }
+        let n = grid.len();
+        grid.march_total = (0..n)
+            .map(|k| (k.max(1)..n.min(k + 4)).map(|i| march[i][k + 3 - i]).sum())
+            .collect();
         grid.march = march;
         grid
     }
@@ -236,7 +244,29 @@ impl ScaleGrid {
 
     /// `∫ f dq` over the whole grid from samples at every node.
     pub fn integral(&self, f: &[f64]) -> f64 {
-        (1..self.len()).map(|i| self.march_step(f, i)).sum()
+        self.integral_from(f, 0)
+    }
+
+    /// `Σ_{i > start} march_step(f, i)`, `∫_{q_start} f dq` by the march's rule, from the
+    /// samples `f[start − 3..]` (those below `start` that the first steps read), as one
+    /// weighted sum: the precomputed total weight of every sample above `start` and the
+    /// partial weights of the (at most four) samples at and below it.
+    pub fn integral_from(&self, f: &[f64], start: usize) -> f64 {
+        let n = self.len();
+        let above: f64 = f[start + 1..n]
+            .iter()
+            .zip(&self.march_total[start + 1..])
+            .map(|(f, w)| f * w)
+            .sum();
+        let boundary: f64 = (start.saturating_sub(3)..=start)
+            .map(|k| {
+                let weight: f64 = (start + 1..n.min(k + 4))
+                    .map(|i| self.march[i][k + 3 - i])
+                    .sum();
+                weight * f[k]
+            })
+            .sum();
+        above + boundary
     }
 
     /// Calls `visit(k, w_k)` with weights such that `Σ w_k f_k ≈ ∫_{q₀}^{q_i} f dq`, the
@@ -306,6 +336,17 @@ mod tests {
             );
         }
         assert!(close(march, total, 1e-5), "{march} vs {total}");
+        // the weighted sum from any node is the sum of the march's steps from it
+        for start in [0, 1, 2, 3, 10, 57, grid.len() - 2] {
+            let steps: f64 = (start + 1..grid.len())
+                .map(|i| grid.march_step(&f, i))
+                .sum();
+            let from = grid.integral_from(&f, start);
+            assert!(
+                (from - steps).abs() <= 1e-13 * total,
+                "from {start}: {from} vs {steps}"
+            );
+        }
     }
 
     #[test]

@@ -46,7 +46,7 @@ use crate::friction::{
     Conditions, Contribution, Diagnostic, FrictionError, FrictionModel, FrictionResult, ScaleTable,
 };
 use crate::material::{Compound, TemperatureShift, ThermalProperties};
-use crate::numerics::special::erf_fast;
+use crate::numerics::special::ErfTable;
 use crate::surface::anisotropic::{AngularMean, AnisotropicPsd};
 use crate::surface::IsotropicPsd;
 use std::f64::consts::PI;
@@ -743,8 +743,14 @@ impl PerssonModel {
         // from three nodes below `start`, for the backward rule's window
         let window = start.saturating_sub(3);
         let [loss, integrand, g] = scratch.buffers(n);
+        // ln ω rises with i: one range check for the whole pass
+        let inside = tables.covers(ln_q[window] + offset, ln_q[n - 1] + offset);
         for i in window..n {
-            let (l, squared) = tables.at_ln_omega(ln_q[i] + offset, model)?;
+            let (l, squared) = if inside {
+                tables.inside(ln_q[i] + offset)
+            } else {
+                tables.at_ln_omega(ln_q[i] + offset, model)?
+            };
             loss[i] = q3c[i] * l * mu_factor;
             integrand[i] = q3c[i] * squared * g_factor;
         }
@@ -757,19 +763,17 @@ impl PerssonModel {
         for (x, &g) in integrand[start..].iter_mut().zip(&g[start..]) {
             *x = 0.5 / g.sqrt(); // G > 0
         }
+        let erf = ErfTable::get();
         for i in start..n {
             // erf(1/(2√G)) by the tabulated erf (3e-12 absolute; numerics::special)
-            let p = erf_fast(integrand[i]);
+            let p = erf.erf(integrand[i]);
             integrand[i] = (s0 + s2 * p * p) * p * loss[i];
             g[i] = p;
         }
         for i in window..start {
             integrand[i] = (s0 + s2) * loss[i];
         }
-        let mu = (s0 + s2) * mu_head
-            + (start + 1..n)
-                .map(|i| grid.march_step(integrand, i))
-                .sum::<f64>();
+        let mu = (s0 + s2) * mu_head + grid.integral_from(integrand, start);
         Ok(Outcome {
             mu_visc: mu,
             area_ratio: g[n - 1],
@@ -844,6 +848,7 @@ impl PerssonModel {
             (flash.tolerance, HeatSum::new(grid, plan, setting, start))
         });
         let mut solver = TemperatureSolver::default();
+        let erf = ErfTable::get();
         let heat_factor = match self.thermal {
             Some(th) => c.velocity * plane_strain / (th.density * th.heat_capacity),
             None => 0.0,
@@ -879,7 +884,7 @@ impl PerssonModel {
                 } else {
                     let g = base + step;
                     // erf(1/(2√G)) by the tabulated erf (3e-12 absolute); G > 0
-                    (g, erf_fast(0.5 / g.sqrt()))
+                    (g, erf.erf(0.5 / g.sqrt()))
                 };
                 Ok(Trial {
                     g_integrand,

@@ -97,6 +97,19 @@ impl AngularTables {
         }
     }
 
+    /// Whether `[lo, hi]` (in `ln ω`) lies inside the table, so that a loop over it can use
+    /// [`Self::inside`].
+    #[inline]
+    pub fn covers(&self, lo: f64, hi: f64) -> bool {
+        lo >= self.ln_range.0 && hi <= self.ln_range.1
+    }
+
+    /// `(A_loss, A_mod)` for an `ln ω` that [`Self::covers`] vouched for.
+    #[inline(always)]
+    pub fn inside(&self, ln_omega: f64) -> (f64, f64) {
+        self.integrals.eval_inside(ln_omega)
+    }
+
     /// The rare evaluation outside the table, kept out of the hot loops.
     #[cold]
     #[inline(never)]
