@@ -242,6 +242,29 @@ impl ScaleGrid {
         uniform::interval(&g[..count], count - 2, seg.h)
     }
 
+    /// The running integral of the march from node `start`: `out[start] = initial`,
+    /// `out[i] = out[i − 1] + march_step(f, i)` for `i > start` (reads `f[start − 3..]`).
+    pub fn cumulative_from(&self, f: &[f64], start: usize, initial: f64, out: &mut [f64]) {
+        let n = self.len();
+        out[start] = initial;
+        let mut total = initial;
+        // the steps that look back fewer than three samples
+        let direct = (start + 1..n.min(3)).len();
+        for i in start + 1..start + 1 + direct {
+            total += self.march_step(f, i);
+            out[i] = total;
+        }
+        // then every step reads the window f[i − 3..=i]: one zip, no index checks
+        let first = start + 1 + direct;
+        if first < n {
+            let steps = f[first - 3..n].windows(4).zip(&self.march[first..n]);
+            for (o, (x, w)) in out[first..n].iter_mut().zip(steps) {
+                total += ((x[0] * w[0] + x[1] * w[1]) + x[2] * w[2]) + x[3] * w[3];
+                *o = total;
+            }
+        }
+    }
+
     /// `∫ f dq` over the whole grid from samples at every node.
     pub fn integral(&self, f: &[f64]) -> f64 {
         self.integral_from(f, 0)
@@ -336,7 +359,8 @@ mod tests {
             );
         }
         assert!(close(march, total, 1e-5), "{march} vs {total}");
-        // the weighted sum from any node is the sum of the march's steps from it
+        // the weighted sum and the running sum from any node are the march's steps from it
+        let mut running = vec![0.0; grid.len()];
         for start in [0, 1, 2, 3, 10, 57, grid.len() - 2] {
             let steps: f64 = (start + 1..grid.len())
                 .map(|i| grid.march_step(&f, i))
@@ -346,6 +370,15 @@ mod tests {
                 (from - steps).abs() <= 1e-13 * total,
                 "from {start}: {from} vs {steps}"
             );
+            grid.cumulative_from(&f, start, 1.5, &mut running);
+            let mut expected = 1.5;
+            for i in start + 1..grid.len() {
+                expected += grid.march_step(&f, i);
+                assert!(
+                    (running[i] - expected).abs() <= 1e-13 * total,
+                    "{start}, {i}"
+                );
+            }
         }
     }
 

@@ -745,38 +745,42 @@ impl PerssonModel {
         let [loss, integrand, g] = scratch.buffers(n);
         // ln ω rises with i: one range check for the whole pass
         let inside = tables.covers(ln_q[window] + offset, ln_q[n - 1] + offset);
-        for i in window..n {
+        let nodes = loss[window..]
+            .iter_mut()
+            .zip(&mut integrand[window..])
+            .zip(ln_q[window..].iter().zip(&q3c[window..]));
+        for ((loss, integrand), (&ln_q, &q3c)) in nodes {
             let (l, squared) = if inside {
-                tables.inside(ln_q[i] + offset)
+                tables.inside(ln_q + offset)
             } else {
-                tables.at_ln_omega(ln_q[i] + offset, model)?
+                tables.at_ln_omega(ln_q + offset, model)?
             };
-            loss[i] = q3c[i] * l * mu_factor;
-            integrand[i] = q3c[i] * squared * g_factor;
+            *loss = q3c * l * mu_factor;
+            *integrand = q3c * squared * g_factor;
         }
-        g[start] = g_head;
-        for i in start + 1..n {
-            g[i] = g[i - 1] + grid.march_step(integrand, i);
-        }
-        // 1/(2√G) into `integrand` (a pass of its own, so that it vectorises), then P into
-        // `g` and the μ integrand into `integrand` (P = 1 on the window below `start`)
+        grid.cumulative_from(integrand, start, g_head, g);
+        // 1/(2√G) into `integrand` (a pass of its own, so that it vectorises), then the μ
+        // integrand (S P A_loss) into `integrand` (P = 1 on the window below `start`)
         for (x, &g) in integrand[start..].iter_mut().zip(&g[start..]) {
             *x = 0.5 / g.sqrt(); // G > 0
         }
+        // erf(1/(2√G)) by the tabulated erf (3e-12 absolute; numerics::special)
         let erf = ErfTable::get();
-        for i in start..n {
-            // erf(1/(2√G)) by the tabulated erf (3e-12 absolute; numerics::special)
-            let p = erf.erf(integrand[i]);
-            integrand[i] = (s0 + s2 * p * p) * p * loss[i];
-            g[i] = p;
+        let area_ratio = erf.erf(integrand[n - 1]);
+        for (x, &loss) in integrand[start..].iter_mut().zip(&loss[start..]) {
+            let p = erf.erf(*x);
+            *x = (s0 + s2 * p * p) * p * loss;
         }
-        for i in window..start {
-            integrand[i] = (s0 + s2) * loss[i];
+        for (x, &loss) in integrand[window..start]
+            .iter_mut()
+            .zip(&loss[window..start])
+        {
+            *x = (s0 + s2) * loss;
         }
         let mu = (s0 + s2) * mu_head + grid.integral_from(integrand, start);
         Ok(Outcome {
             mu_visc: mu,
-            area_ratio: g[n - 1],
+            area_ratio,
             surface_temperature: c.temperature,
         })
     }
