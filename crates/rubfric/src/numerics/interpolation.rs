@@ -387,12 +387,32 @@ impl UniformHermite {
 /// the cell once and reads both from one cache line: `(a(t), b(t))` with the interpolation
 /// of [`UniformHermite::smooth`]. The form for the hot loops of the friction models (a
 /// loss-modulus and a modulus-squared integral at the same frequency).
+///
+/// Each cell keeps its two cubics as polynomial coefficients in the cell's local variable
+/// (`c(s) = c₀ + s(c₁ + s(c₂ + s c₃))`, from the Hermite data: `c₀ = y₀`, `c₁ = m₀`,
+/// `c₂ = 3d − 2m₀ − m₁`, `c₃ = m₀ + m₁ − 2d`, `d = y₁ − y₀`): an evaluation is three
+/// multiply-adds per table and reads 64 bytes. The same cubics as the Hermite form, rounded
+/// differently (to a few units in the last place).
 #[derive(Debug, Clone, PartialEq)]
 pub struct UniformHermitePair {
     x0: f64,
     inv_h: f64,
-    /// `(a_k, h a'_k, b_k, h b'_k)` per node.
-    nodes: Vec<[f64; 4]>,
+    /// `(a₀, a₁, a₂, a₃, b₀, b₁, b₂, b₃)` per cell.
+    cells: Vec<[f64; 8]>,
+}
+
+/// The power-basis coefficients of the cubic Hermite interpolant on a unit cell from its end
+/// values `y₀, y₁` and scaled slopes `m₀, m₁`.
+#[inline]
+pub fn hermite_cell(y0: f64, m0: f64, y1: f64, m1: f64) -> [f64; 4] {
+    let d = y1 - y0;
+    [y0, m0, 3.0 * d - 2.0 * m0 - m1, m0 + m1 - 2.0 * d]
+}
+
+/// `c₀ + s(c₁ + s(c₂ + s c₃))`.
+#[inline(always)]
+pub fn horner3(c: &[f64], s: f64) -> f64 {
+    c[0] + s * (c[1] + s * (c[2] + s * c[3]))
 }
 
 impl UniformHermitePair {
@@ -410,38 +430,34 @@ impl UniformHermitePair {
             UniformHermite::smooth(x0, h, a)?,
             UniformHermite::smooth(x0, h, b)?,
         );
-        let nodes = (0..a.y.len())
-            .map(|k| [a.y[k], a.m[k], b.y[k], b.m[k]])
+        let cells = (0..a.y.len() - 1)
+            .map(|k| {
+                let ca = hermite_cell(a.y[k], a.m[k], a.y[k + 1], a.m[k + 1]);
+                let cb = hermite_cell(b.y[k], b.m[k], b.y[k + 1], b.m[k + 1]);
+                [ca[0], ca[1], ca[2], ca[3], cb[0], cb[1], cb[2], cb[3]]
+            })
             .collect();
         Ok(Self {
             x0,
             inv_h: a.inv_h,
-            nodes,
+            cells,
         })
     }
 
     /// `(x_first, x_last)`.
     pub fn domain(&self) -> (f64, f64) {
-        (
-            self.x0,
-            self.x0 + (self.nodes.len() - 1) as f64 / self.inv_h,
-        )
+        (self.x0, self.x0 + self.cells.len() as f64 / self.inv_h)
     }
 
     /// `(a(t), b(t))` for `t` inside the domain, which the caller checks (outside it, the
     /// cubic of the end cell, extended).
     #[inline(always)]
     pub fn eval_inside(&self, t: f64) -> (f64, f64) {
-        let n = self.nodes.len();
         let u = (t - self.x0) * self.inv_h;
-        let k = cell_index(u, n - 2);
+        let k = cell_index(u, self.cells.len() - 1);
         let s = u - k as f64;
-        let (p, q) = (&self.nodes[k], &self.nodes[k + 1]);
-        let cubic = |y0: f64, m0: f64, y1: f64, m1: f64| {
-            let d = y1 - y0;
-            y0 + s * (m0 + s * (3.0 * d - 2.0 * m0 - m1 + s * (m0 + m1 - 2.0 * d)))
-        };
-        (cubic(p[0], p[1], q[0], q[1]), cubic(p[2], p[3], q[2], q[3]))
+        let c = &self.cells[k];
+        (horner3(&c[..4], s), horner3(&c[4..], s))
     }
 }
 
@@ -556,7 +572,16 @@ mod tests {
         for k in 0..=1000 {
             let t = lo + (hi - lo) * k as f64 / 1000.0;
             let (u, v) = pair.eval_inside(t);
-            assert!((u - ta.eval(t)).abs() < 1e-15 && (v - tb.eval(t)).abs() < 1e-15);
+            // to rounding: the pair evaluates the same cubics from power-basis coefficients
+            let (eu, ev) = (ta.eval(t), tb.eval(t));
+            assert!(
+                (u - eu).abs() < 2e-15 * eu.abs().max(1.0),
+                "{t}: {u} vs {eu}"
+            );
+            assert!(
+                (v - ev).abs() < 2e-15 * ev.abs().max(1.0),
+                "{t}: {v} vs {ev}"
+            );
         }
         assert!(UniformHermitePair::smooth(x0, h, vec![1.0; 6], vec![1.0; 7]).is_err());
     }

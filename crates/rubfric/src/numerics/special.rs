@@ -4,6 +4,7 @@
 //! table for speed where a model evaluates the same function millions of times, and is
 //! tested against the reference to a stated accuracy.
 
+use crate::numerics::interpolation::{cell_index, hermite_cell, horner3};
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
@@ -15,9 +16,11 @@ const ERF_NODES: usize = (ERF_MAX / ERF_STEP) as usize + 1;
 /// The table of [`erf_fast`]: fetch it once with [`ErfTable::get`] outside a hot loop and
 /// call [`ErfTable::erf`] inside it (the free function looks the table up at every call).
 pub struct ErfTable {
-    /// `(erf(x_k), h erf'(x_k))`, `x_k = k h`, `erf'(x) = (2/√π) e^{−x²}` (interleaved: one
-    /// cache line per cell; a fixed length, so that the cell index needs no bounds check)
-    nodes: Box<[[f64; 2]; ERF_NODES]>,
+    /// Per cell `[x_k, x_{k+1}]`, `x_k = k h`, the power-basis coefficients of the cubic
+    /// Hermite interpolant with the exact slopes `h erf'(x) = h (2/√π) e^{−x²}`
+    /// ([`hermite_cell`]; one cache line per cell; a fixed length, so that the cell index
+    /// needs no bounds check).
+    cells: Box<[[f64; 4]; ERF_NODES - 1]>,
 }
 
 impl ErfTable {
@@ -26,12 +29,16 @@ impl ErfTable {
     pub fn get() -> &'static ErfTable {
         static TABLE: OnceLock<ErfTable> = OnceLock::new();
         TABLE.get_or_init(|| {
-            let mut nodes = Box::new([[0.0; 2]; ERF_NODES]);
-            for (k, node) in nodes.iter_mut().enumerate() {
+            let node = |k: usize| {
                 let x = k as f64 * ERF_STEP;
-                *node = [libm::erf(x), ERF_STEP * 2.0 / PI.sqrt() * (-x * x).exp()];
+                (libm::erf(x), ERF_STEP * 2.0 / PI.sqrt() * (-x * x).exp())
+            };
+            let mut cells = Box::new([[0.0; 4]; ERF_NODES - 1]);
+            for (k, cell) in cells.iter_mut().enumerate() {
+                let ((y0, m0), (y1, m1)) = (node(k), node(k + 1));
+                *cell = hermite_cell(y0, m0, y1, m1);
             }
-            ErfTable { nodes }
+            ErfTable { cells }
         })
     }
 
@@ -46,12 +53,9 @@ impl ErfTable {
             2.0 / PI.sqrt() * a * (1.0 - x2 / 3.0 + x2 * x2 / 10.0)
         } else {
             let u = a * (1.0 / ERF_STEP);
-            // u < ERF_MAX/h = ERF_NODES − 1; the bound only lets the compiler drop the checks
-            let k = crate::numerics::interpolation::cell_index(u, ERF_NODES - 2);
-            let s = u - k as f64;
-            let ([y0, m0], [y1, m1]) = (self.nodes[k], self.nodes[k + 1]);
-            let d = y1 - y0;
-            y0 + s * (m0 + s * (3.0 * d - 2.0 * m0 - m1 + s * (m0 + m1 - 2.0 * d)))
+            // u < ERF_MAX/h: the bound only lets the compiler drop the index check
+            let k = cell_index(u, ERF_NODES - 2);
+            horner3(&self.cells[k], u - k as f64)
         };
         value.copysign(x)
     }
