@@ -35,6 +35,7 @@
 //! constant flux into a semi-infinite solid), i.e. the closed form of physics.md §2.5:
 //! `g = (1/(q'D)) [√(πDt) − (π/(4q')) (1 − erfcx(2q'√(Dt)))]`.
 
+use crate::numerics::interpolation::{cell_index, hermite_cell};
 use puruspe::erfcx;
 use std::f64::consts::PI;
 
@@ -145,11 +146,12 @@ pub struct SeparableKernel {
     /// `ln β` of the first table node.
     u0: f64,
     inv_h: f64,
-    /// `(1 + β_j²) c(β_j)` at the table nodes (the factor takes out the fall from 1 to
-    /// `1/β²`, whose fourth derivative in `ln β` would cost accuracy).
-    value: Vec<[f64; SEPARABLE_TERMS]>,
-    /// Hermite tangents (`h · d[(1 + β²)c]/d ln β`) at the table nodes.
-    tangent: Vec<[f64; SEPARABLE_TERMS]>,
+    /// Per table cell `[u_j, u_{j+1}]`, the cubic Hermite interpolant of `(1 + β²) c(β)` in
+    /// the cell's local variable `s`, as power-basis coefficients `[p₀, p₁, p₂, p₃]` of every
+    /// term (`p₀ + s(p₁ + s(p₂ + s p₃))`; the factor takes out the fall from 1 to `1/β²`,
+    /// whose fourth derivative in `ln β` would cost accuracy), from the node values and their
+    /// fourth-order tangents.
+    cells: Vec<[[f64; SEPARABLE_TERMS]; 4]>,
     /// `β² c` of the steady state.
     steady: [f64; SEPARABLE_TERMS],
     /// `1/Γ(1 + n/2)`.
@@ -223,7 +225,7 @@ impl SeparableKernel {
                 chebyshev_monomials(|r| scale * kernel(r * beta, beta, 1.0, 1.0) / PI)
             })
             .collect();
-        let tangent = (0..count)
+        let tangent: Vec<[f64; SEPARABLE_TERMS]> = (0..count)
             .map(|j| {
                 let mut m = [0.0; SEPARABLE_TERMS];
                 for (n, slot) in m.iter_mut().enumerate() {
@@ -233,11 +235,27 @@ impl SeparableKernel {
                 m
             })
             .collect();
+        let cells = (0..count - 1)
+            .map(|j| {
+                let mut cell = [[0.0; SEPARABLE_TERMS]; 4];
+                for n in 0..SEPARABLE_TERMS {
+                    let p = hermite_cell(
+                        value[j][n],
+                        tangent[j][n],
+                        value[j + 1][n],
+                        tangent[j + 1][n],
+                    );
+                    for (c, p) in cell.iter_mut().zip(p) {
+                        c[n] = p;
+                    }
+                }
+                cell
+            })
+            .collect();
         Self {
             u0,
             inv_h: 1.0 / h,
-            value,
-            tangent,
+            cells,
             steady: chebyshev_monomials(|r| 1.0 / (1.0 + 2.0 * r)),
             inv_gamma,
         }
@@ -246,29 +264,32 @@ impl SeparableKernel {
     /// `c(β)` (`K(r, β) ≈ Σ c_n rⁿ`) from `β²` and `ln β`.
     #[inline]
     pub fn coefficients(&self, beta_squared: f64, ln_beta: f64) -> [f64; SEPARABLE_TERMS] {
+        self.scaled_coefficients(beta_squared, ln_beta, 1.0)
+    }
+
+    /// `scale · c(β)`: [`Self::coefficients`] with a factor folded into the interpolation.
+    #[inline]
+    pub fn scaled_coefficients(
+        &self,
+        beta_squared: f64,
+        ln_beta: f64,
+        scale: f64,
+    ) -> [f64; SEPARABLE_TERMS] {
         let u = (ln_beta - self.u0) * self.inv_h;
         if u < 0.0 {
-            return self.taylor(beta_squared.sqrt());
+            return self.taylor(beta_squared.sqrt()).map(|c| c * scale);
         }
-        let j = crate::numerics::interpolation::cell_index(u, self.value.len() - 1);
-        if j + 1 >= self.value.len() {
-            let inv = 1.0 / beta_squared;
-            return self.steady.map(|c| c * inv);
+        let j = cell_index(u, self.cells.len());
+        if j >= self.cells.len() {
+            let factor = scale / beta_squared;
+            return self.steady.map(|c| c * factor);
         }
         let s = u - j as f64;
-        // cubic Hermite basis
-        let s2 = s * s;
-        let h01 = s2 * (3.0 - 2.0 * s);
-        let h00 = 1.0 - h01;
-        let h10 = s * (1.0 - s) * (1.0 - s);
-        let h11 = s2 * (s - 1.0);
-        let (y0, y1) = (&self.value[j], &self.value[j + 1]);
-        let (m0, m1) = (&self.tangent[j], &self.tangent[j + 1]);
-        let inv = 1.0 / (1.0 + beta_squared);
-        let (h00, h01, h10, h11) = (h00 * inv, h01 * inv, h10 * inv, h11 * inv);
+        let factor = scale / (1.0 + beta_squared);
+        let [p0, p1, p2, p3] = &self.cells[j];
         let mut c = [0.0; SEPARABLE_TERMS];
         for n in 0..SEPARABLE_TERMS {
-            c[n] = h00 * y0[n] + h01 * y1[n] + h10 * m0[n] + h11 * m1[n];
+            c[n] = factor * (p0[n] + s * (p1[n] + s * (p2[n] + s * p3[n])));
         }
         c
     }

@@ -196,9 +196,7 @@ impl<'a> SeparableSum<'a> {
         let coefficients: Vec<[f64; SEPARABLE_TERMS]> = (start..grid.len())
             .map(|i| {
                 let scale = PI * dwell_times_q / q[i];
-                kernel
-                    .coefficients(b * q[i], 0.5 * (ln_b + ln_q[i]))
-                    .map(|c| c * scale)
+                kernel.scaled_coefficients(b * q[i], 0.5 * (ln_b + ln_q[i]), scale)
             })
             .collect();
         let own = coefficients
