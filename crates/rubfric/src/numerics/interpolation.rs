@@ -14,11 +14,12 @@
 use super::NumericsError;
 
 /// The cell `⌊u⌋` of a uniform table, clamped to `0..=last` (`u` in cell units; `NaN` gives
-/// 0). Through `i64`: Rust's saturating `f64 as usize` costs about twice the instructions of
+/// 0). Clamped as a float (`maxsd`, `minsd`; `NaN.max(0.0) = 0`) and converted through
+/// `i64`: Rust's saturating `f64 as usize` costs about twice the instructions of
 /// `f64 as i64` on x86-64, which counts in the hot loops.
 #[inline(always)]
 pub fn cell_index(u: f64, last: usize) -> usize {
-    (u as i64).clamp(0, last as i64) as usize
+    u.max(0.0).min(last as f64) as i64 as usize
 }
 /// What an interpolant returns outside its data range.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
