@@ -167,59 +167,41 @@ impl<'a> HeatSum<'a> {
 /// The separable sum: `E_i = π t_i Σ_n c_n(β_i) [M_n(i) + Σ_corrections H_k (w_k^{(i)} − W_k)
 /// (q_k/q_i)ⁿ]`, `σ_i = π t_i w_i^{(i)} Σ_n c_n(β_i)`.
 ///
-/// Everything that does not depend on the heat sources — the coefficients `π t_i c(β_i)` of
-/// every node and the corrections contracted with them — is computed in one pass when the
-/// sum is made (independent across nodes, so it pipelines), which leaves the march with the
-/// moment update, one dot product and a few scalar corrections per node.
+/// The coefficients `π t_i c(β_i)` of a node, its `σ_i` and its corrections contracted with
+/// them do not depend on the heat sources: [`SeparableSum::at_node`] computes them first, so
+/// that the processor runs them in the shadow of the previous node's dependent chain
+/// (temperature, shift, table, erf, heat), and then adds this node's moment update, one dot
+/// product and a few scalar corrections.
 pub struct SeparableSum<'a> {
     plan: &'a FlashPlan,
+    kernel: &'static super::flash::SeparableKernel,
+    /// The grid's `q` and `ln q`.
+    q: &'a [f64],
+    ln_q: &'a [f64],
+    /// `b = D f π/v`, with `β_i² = b q_i`, and `ln b`.
+    b: f64,
+    ln_b: f64,
+    /// `t_i q_i = f π/v`.
+    dwell_times_q: f64,
     /// First node of the march (the heat of earlier nodes is taken as zero).
     start: usize,
-    /// `π t_i c(β_i)` for `i ≥ start` (index `i − start`).
-    coefficients: Vec<[f64; SEPARABLE_TERMS]>,
-    /// `σ_i` for `i ≥ start`.
-    own: Vec<f64>,
-    /// `π t_i Σ_n c_n(β_i) (w_k^{(i)} − W_k)(q_k/q_i)ⁿ`, parallel to `plan.corrections`.
-    corrections: Vec<f64>,
     /// `M(i)`.
     moments: [f64; SEPARABLE_TERMS],
 }
 
 impl<'a> SeparableSum<'a> {
     fn new(grid: &'a ScaleGrid, plan: &'a FlashPlan, setting: FlashSetting, start: usize) -> Self {
-        let kernel = separable_kernel();
         // β² = q² D t = (D f π/v) q; ln β from the grid's ln q; t_i q_i = f π/v
         let b = setting.diffusivity * setting.dwell_factor * PI / setting.velocity;
-        let ln_b = b.ln();
-        let dwell_times_q = setting.dwell_factor * PI / setting.velocity;
-        let (q, ln_q) = (grid.wavevectors(), grid.ln_wavevectors());
-        let coefficients: Vec<[f64; SEPARABLE_TERMS]> = (start..grid.len())
-            .map(|i| {
-                let scale = PI * dwell_times_q / q[i];
-                kernel.scaled_coefficients(b * q[i], 0.5 * (ln_b + ln_q[i]), scale)
-            })
-            .collect();
-        let own = coefficients
-            .iter()
-            .enumerate()
-            .map(|(j, c)| plan.own_weight[start + j] * c.iter().sum::<f64>())
-            .collect();
-        let mut corrections = vec![0.0; plan.corrections.len()];
-        for i in start..grid.len() {
-            let range = plan.first[i]..plan.first[i + 1];
-            for (d, (_, p)) in corrections[range.clone()]
-                .iter_mut()
-                .zip(&plan.corrections[range])
-            {
-                *d = dot(&coefficients[i - start], p);
-            }
-        }
         Self {
             plan,
+            kernel: separable_kernel(),
+            q: grid.wavevectors(),
+            ln_q: grid.ln_wavevectors(),
+            b,
+            ln_b: b.ln(),
+            dwell_times_q: setting.dwell_factor * PI / setting.velocity,
             start,
-            coefficients,
-            own,
-            corrections,
             moments: [0.0; SEPARABLE_TERMS],
         }
     }
@@ -227,6 +209,18 @@ impl<'a> SeparableSum<'a> {
     #[inline]
     fn at_node(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
         let plan = self.plan;
+        // independent of the heat sources: π t_i c(β_i), σ_i and the contracted corrections
+        let scale = PI * self.dwell_times_q / self.q[i];
+        let ln_beta = 0.5 * (self.ln_b + self.ln_q[i]);
+        let c = self
+            .kernel
+            .scaled_coefficients(self.b * self.q[i], ln_beta, scale);
+        let own = plan.own_weight[i] * c.iter().sum::<f64>();
+        let range = plan.first[i]..plan.first[i + 1];
+        let corrected: f64 = plan.corrections[range]
+            .iter()
+            .map(|(k, p)| heat[*k] * dot(&c, p))
+            .sum();
         // M(i) = (q_{i−1}/q_i)ⁿ (M(i−1) + W_{i−1} H_{i−1})
         if i > self.start {
             let added = plan.weight[i - 1] * heat[i - 1];
@@ -234,17 +228,7 @@ impl<'a> SeparableSum<'a> {
                 *m = d * (*m + added);
             }
         }
-        let range = plan.first[i]..plan.first[i + 1];
-        let corrected: f64 = plan.corrections[range.clone()]
-            .iter()
-            .zip(&self.corrections[range])
-            .map(|((k, _), d)| heat[*k] * d)
-            .sum();
-        let j = i - self.start;
-        (
-            dot(&self.coefficients[j], &self.moments) + corrected,
-            self.own[j],
-        )
+        (dot(&c, &self.moments) + corrected, own)
     }
 }
 

@@ -542,13 +542,9 @@ impl PerssonModel {
         conditions.validate()?;
         let shift = self.compound.shift_at(conditions.temperature)?;
         let mut profile = ScaleProfile::default();
-        let outcome = self.march(
+        let outcome = self.fast_march(
             conditions,
-            &self.grid,
-            &self.q3c,
-            |i, ln_omega| self.fast_angular(i, ln_omega),
             shift,
-            Path::Fast(self.flash_plan.as_ref()),
             &mut Scratch::default(),
             Some(&mut profile),
         )?;
@@ -693,14 +689,26 @@ impl PerssonModel {
             .min(q.len() - 2)
     }
 
-    /// The angular integrals at node `i` of the fast path for the shifted `ln ω`, before the
-    /// vertical shift.
-    #[inline(always)]
-    fn fast_angular(&self, i: usize, ln_omega: f64) -> Result<(f64, f64), FrictionError> {
+    /// [`Self::march`] on the fast path, with the angular integrals of the spectrum (the
+    /// spectrum's kind and the modulus model resolved once, outside the march's loop).
+    fn fast_march(
+        &self,
+        c: &Conditions,
+        background: TemperatureShift,
+        scratch: &mut Scratch,
+        profile: Option<&mut ScaleProfile>,
+    ) -> Result<Outcome, FrictionError> {
         let model = self.compound.modulus_model();
+        let (grid, q3c, path) = (&self.grid, &self.q3c, Path::Fast(self.flash_plan.as_ref()));
         match &self.spectrum {
-            Spectrum::Isotropic { tables, .. } => tables.at_ln_omega(ln_omega, model),
-            Spectrum::Anisotropic { integrals, .. } => Ok(integrals.at(i, ln_omega, model)),
+            Spectrum::Isotropic { tables, .. } => {
+                let angular = |_, ln_omega| tables.at_ln_omega(ln_omega, model);
+                self.march(c, grid, q3c, angular, background, path, scratch, profile)
+            }
+            Spectrum::Anisotropic { integrals, .. } => {
+                let angular = |i, ln_omega| Ok(integrals.at(i, ln_omega, model));
+                self.march(c, grid, q3c, angular, background, path, scratch, profile)
+            }
         }
     }
 
@@ -1024,16 +1032,7 @@ impl PerssonModel {
             (Spectrum::Isotropic { psd, tables }, Some(s)) if self.options.flash.is_none() => {
                 self.isothermal(conditions, psd.as_ref(), tables, shift, s, scratch)?
             }
-            _ => self.march(
-                conditions,
-                &self.grid,
-                &self.q3c,
-                |i, ln_omega| self.fast_angular(i, ln_omega),
-                shift,
-                Path::Fast(self.flash_plan.as_ref()),
-                scratch,
-                None,
-            )?,
+            _ => self.fast_march(conditions, shift, scratch, None)?,
         };
         self.result(conditions, outcome, shift)
     }
