@@ -250,9 +250,9 @@ impl ScaleGrid {
         let mut total = initial;
         // the steps that look back fewer than three samples
         let direct = (start + 1..n.min(3)).len();
-        for i in start + 1..start + 1 + direct {
+        for (i, o) in (start + 1..).zip(&mut out[start + 1..start + 1 + direct]) {
             total += self.march_step(f, i);
-            out[i] = total;
+            *o = total;
         }
         // then every step reads the window f[i − 3..=i]: one zip, no index checks
         let first = start + 1 + direct;
@@ -372,12 +372,9 @@ mod tests {
             );
             grid.cumulative_from(&f, start, 1.5, &mut running);
             let mut expected = 1.5;
-            for i in start + 1..grid.len() {
+            for (i, running) in running.iter().enumerate().skip(start + 1) {
                 expected += grid.march_step(&f, i);
-                assert!(
-                    (running[i] - expected).abs() <= 1e-13 * total,
-                    "{start}, {i}"
-                );
+                assert!((running - expected).abs() <= 1e-13 * total, "{start}, {i}");
             }
         }
     }
