@@ -842,7 +842,6 @@ impl PerssonModel {
         }
         let mut g_previous = 0.0;
         let mut p_previous = 1.0;
-        let mut mu = 0.0;
         let mut temperature = c.temperature;
 
         let mut heat_sum = self.options.flash.map(|flash| {
@@ -933,9 +932,6 @@ impl PerssonModel {
             g_integrand[i] = trial.g_integrand;
             mu_integrand[i] = q3c[i] * trial.loss * trial.p * inv_stress / 2.0;
             heat[i] = heat_per_loss * trial.loss;
-            if i > start {
-                mu += grid.march_step(mu_integrand, i);
-            }
             g_previous = trial.g;
             p_previous = trial.p;
             if let Some(p) = profile.as_deref_mut() {
@@ -946,8 +942,9 @@ impl PerssonModel {
                 p.dmu_dlnq.push(mu_integrand[i] * q[i]);
             }
         }
+        // μ: the march's rule over the μ integrand from `start` (zero below it)
         Ok(Outcome {
-            mu_visc: mu,
+            mu_visc: grid.integral_from(mu_integrand, start),
             area_ratio: p_previous,
             surface_temperature: temperature,
         })
