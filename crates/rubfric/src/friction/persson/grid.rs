@@ -276,11 +276,22 @@ impl ScaleGrid {
     /// partial weights of the (at most four) samples at and below it.
     pub fn integral_from(&self, f: &[f64], start: usize) -> f64 {
         let n = self.len();
-        let above: f64 = f[start + 1..n]
+        // four interleaved partial sums: independent additions (a single running sum would
+        // be a chain of dependent additions, one per node)
+        let (f_above, w_above) = (&f[start + 1..n], &self.march_total[start + 1..n]);
+        let mut lanes = [0.0; 4];
+        for (f4, w4) in f_above.chunks_exact(4).zip(w_above.chunks_exact(4)) {
+            for l in 0..4 {
+                lanes[l] += f4[l] * w4[l];
+            }
+        }
+        let rest = f_above.len() / 4 * 4;
+        let tail: f64 = f_above[rest..]
             .iter()
-            .zip(&self.march_total[start + 1..])
+            .zip(&w_above[rest..])
             .map(|(f, w)| f * w)
             .sum();
+        let above = (lanes[0] + lanes[2]) + (lanes[1] + lanes[3]) + tail;
         let boundary: f64 = (start.saturating_sub(3)..=start)
             .map(|k| {
                 let weight: f64 = (start + 1..n.min(k + 4))
