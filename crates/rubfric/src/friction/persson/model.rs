@@ -49,7 +49,7 @@ use crate::material::{Compound, TemperatureShift, ThermalProperties};
 use crate::numerics::special::ErfTable;
 use crate::surface::anisotropic::{AngularMean, AnisotropicPsd};
 use crate::surface::IsotropicPsd;
-use std::f64::consts::PI;
+use std::f64::consts::FRAC_1_PI;
 use std::sync::Arc;
 
 /// The correction factor `S(q)` of the friction integral (physics.md §2.3).
@@ -918,11 +918,12 @@ impl PerssonModel {
                         }
                         _ => heat[i - 1],
                     };
-                    let guess = c.temperature + (earlier + own * predicted) / PI;
+                    // × 1/π, not ÷ π: two divisions fewer on the march's dependent chain
+                    let guess = c.temperature + (earlier + own * predicted) * FRAC_1_PI;
                     let (t, trial) = solver.solve(guess, c.temperature, *tolerance, |t: f64| {
                         let trial = node(self.compound.shift_at(t)?)?;
                         let heat = heat_per_loss * trial.loss;
-                        Ok((c.temperature + (earlier + own * heat) / PI, trial))
+                        Ok((c.temperature + (earlier + own * heat) * FRAC_1_PI, trial))
                     })?;
                     temperature = t;
                     trial
