@@ -221,6 +221,29 @@ fn head_rule() -> &'static [(f64, f64)] {
     })
 }
 
+/// The Gauss points and weights of the isothermal head `[q_L, q_s]` for every node `s` the
+/// head may end at (those with `(q − q_L)/q_L ≤` [`ISOTHERMAL_HEAD`], and the first above):
+/// `(ln x, x³ C(x) w (q_s − q_L))`, so that a point evaluates no spectrum and no logarithm.
+fn isothermal_heads(grid: &ScaleGrid, psd: &dyn IsotropicPsd) -> Vec<[(f64, f64); 3]> {
+    let (q, cutoff) = (grid.wavevectors(), grid.cutoff());
+    let last = q
+        .iter()
+        .position(|&q| q - cutoff >= ISOTHERMAL_HEAD * cutoff)
+        .unwrap_or(0)
+        .min(q.len() - 2);
+    let rule = head_rule();
+    (0..=last)
+        .map(|s| {
+            let width = q[s] - cutoff;
+            std::array::from_fn(|j| {
+                let (t, w) = rule[j];
+                let x = cutoff + width * t;
+                (x.ln(), x * x * x * psd.psd(x) * w * width)
+            })
+        })
+        .collect()
+}
+
 /// The roughness spectrum of a prepared model with what its angular integrals need.
 #[derive(Debug, Clone)]
 enum Spectrum {
@@ -228,6 +251,9 @@ enum Spectrum {
     Isotropic {
         psd: Arc<dyn IsotropicPsd>,
         tables: AngularTables,
+        /// The isothermal head's rule for each node it may end at: `(ln x_j, x_j³ C(x_j)
+        /// w_j (q_s − q_L))` of [`head_rule`] on `[q_L, q_s]` ([`isothermal_heads`]).
+        heads: Vec<[(f64, f64); 3]>,
     },
     /// `C(q, φ)` and the sliding direction θ (rad from the surface's x axis), with the
     /// spectral weights of every node precomputed.
@@ -482,7 +508,9 @@ impl PerssonModel {
         let prepared = Prepared::new(&compound, psd.as_ref(), &options, &psd.breakpoints())?;
         let tables = AngularTables::new(compound.modulus_model(), options.tables)?;
         let q3c = q3c(&prepared.grid, Some(psd.as_ref()));
-        Ok(prepared.into_model(compound, options, q3c, Spectrum::Isotropic { psd, tables }))
+        let heads = isothermal_heads(&prepared.grid, psd.as_ref());
+        let spectrum = Spectrum::Isotropic { psd, tables, heads };
+        Ok(prepared.into_model(compound, options, q3c, spectrum))
     }
 
     /// Prepares the model for an anisotropic spectrum `C(q, φ)`, sliding at angle
@@ -720,15 +748,15 @@ impl PerssonModel {
     fn isothermal(
         &self,
         c: &Conditions,
-        psd: &dyn IsotropicPsd,
         tables: &AngularTables,
+        heads: &[[(f64, f64); 3]],
         shift: TemperatureShift,
         (s0, s2): (f64, f64),
         scratch: &mut Scratch,
     ) -> Result<Outcome, FrictionError> {
         let grid = &self.grid;
         let n = grid.len();
-        let (q, ln_q, q3c) = (grid.wavevectors(), grid.ln_wavevectors(), &self.q3c);
+        let (ln_q, q3c) = (grid.ln_wavevectors(), &self.q3c);
         let inv_stress = self.compound.plane_strain_factor() / c.pressure;
         let offset = c.velocity.ln() + shift.ln_a;
         let model = self.compound.modulus_model();
@@ -740,11 +768,8 @@ impl PerssonModel {
         // the head [q_L, q_start], where G ≤ 1e-3 and so P = 1 to rounding: both integrals
         // by Gauss-Legendre in q (the integrands are smooth on the scale of q_L)
         let (mut g_head, mut mu_head) = (0.0, 0.0);
-        let (a, width) = (grid.cutoff(), q[start] - grid.cutoff());
-        for &(t, w) in head_rule() {
-            let x = a + width * t;
-            let (l, squared) = tables.at_ln_omega(x.ln() + offset, model)?;
-            let q3c_x = x * x * x * psd.psd(x) * w * width;
+        for &(ln_x, q3c_x) in &heads[start] {
+            let (l, squared) = tables.at_ln_omega(ln_x + offset, model)?;
             g_head += q3c_x * squared * g_factor;
             mu_head += q3c_x * l * mu_factor;
         }
@@ -1027,8 +1052,10 @@ impl PerssonModel {
     ) -> Result<FrictionResult, FrictionError> {
         let quadratic = self.options.correction.quadratic_coefficients();
         let outcome = match (&self.spectrum, quadratic) {
-            (Spectrum::Isotropic { psd, tables }, Some(s)) if self.options.flash.is_none() => {
-                self.isothermal(conditions, psd.as_ref(), tables, shift, s, scratch)?
+            (Spectrum::Isotropic { tables, heads, .. }, Some(s))
+                if self.options.flash.is_none() =>
+            {
+                self.isothermal(conditions, tables, heads, shift, s, scratch)?
             }
             _ => self.fast_march(conditions, shift, scratch, None)?,
         };
