@@ -452,11 +452,14 @@ pub fn area_into(g: &[f64], variant: AreaVariant, out: &mut Vec<f64>) -> Result<
         }
         AreaVariant::WangMuser => {
             let gamma = 5.0 / 9.0;
-            corrected_recursion(
-                g,
-                |p| gamma - 2.0 / 9.0 * p * p + (11.0 / 9.0 - gamma) * p.powi(4),
-                out,
-            )?
+            let s = |p: f64| {
+                let p2 = p * p;
+                (
+                    gamma - 2.0 / 9.0 * p2 + (11.0 / 9.0 - gamma) * p2 * p2,
+                    p * (-4.0 / 9.0 + 4.0 * (11.0 / 9.0 - gamma) * p2),
+                )
+            };
+            corrected_recursion(g, s, out)?
         }
         AreaVariant::YangPersson { gamma } => {
             if !(gamma.is_finite() && gamma > 0.0 && gamma <= 1.0) {
@@ -466,7 +469,8 @@ pub fn area_into(g: &[f64], variant: AreaVariant, out: &mut Vec<f64>) -> Result<
                     reason: "must lie in (0, 1]",
                 });
             }
-            corrected_recursion(g, |p| gamma + (1.0 - gamma) * p * p, out)?
+            let s = |p: f64| (gamma + (1.0 - gamma) * p * p, 2.0 * (1.0 - gamma) * p);
+            corrected_recursion(g, s, out)?
         }
     }
     Ok(())
@@ -486,17 +490,72 @@ pub fn area(g: &[f64], variant: AreaVariant) -> Result<Vec<f64>, ContactError> {
     Ok(out)
 }
 
+/// One step of the corrected recursion: the `P` with `P = F(P) = erf(1/(2√(G₀ + S(P) ΔĜ)))`
+/// (`G₀ = G_{i−1}`, `ΔĜ = Ĝ_i − Ĝ_{i−1}` the increment of the uncorrected `G`), from `guess`.
+/// `s(P)` returns `(S(P), S′(P))`.
+///
+/// Newton's method on `P − F(P)`, `F′(P) = −(2/√π) e^{−y²} (y/(2G)) S′(P) ΔĜ` with
+/// `y = 1/(2√G)`: quadratic convergence (two or three evaluations of `erf` from the
+/// previous scale's `P`, where the plain fixed-point iteration `P ← F(P)` gains one digit
+/// of the contraction `|F′|` per evaluation). Converged when `|F(P) − P| ≤ 10⁻¹⁵ F(P)`;
+/// `F(P)` is returned. An iterate leaving `[0, 1]` (a step where `1 − F′` is near zero:
+/// Wang-Müser's `S′ < 0` below `P = 1/√6`) falls back to the fixed-point step; no
+/// convergence in 100 steps falls back to Brent's method on `[0, 1]`.
+pub fn corrected_step(
+    g_before: f64,
+    increment: f64,
+    s: impl Fn(f64) -> (f64, f64),
+    guess: f64,
+) -> Result<f64, ContactError> {
+    let mut x = guess;
+    for _ in 0..100 {
+        let (factor, slope) = s(x);
+        let g = g_before + factor * increment;
+        let f = area_erf(g);
+        if (f - x).abs() <= 1e-15 * f.max(1e-300) + 1e-300 {
+            return Ok(f);
+        }
+        let y = 0.5 / g.sqrt();
+        let derivative = if g > 0.0 {
+            -2.0 / PI.sqrt() * (-y * y).exp() * y / (2.0 * g) * slope * increment
+        } else {
+            0.0
+        };
+        let next = x - (x - f) / (1.0 - derivative);
+        x = if next.is_finite() && (0.0..=1.0).contains(&next) {
+            next
+        } else {
+            f
+        };
+    }
+    let x = brent(
+        |y| y - area_erf(g_before + s(y).0 * increment),
+        0.0,
+        1.0,
+        DEFAULT_TOLERANCE,
+    )?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(ContactError::NoConvergence {
+            solver: "corrected Persson recursion",
+            iterations: 100,
+            residual: x,
+        })
+    }
+}
+
 /// The recursion `G_i = G_{i-1} + S(P_i)(Ĝ_i - Ĝ_{i-1})`, `P_i = erf(1/(2√G_i))`, solved
-/// at each step by fixed-point iteration from `P_{i-1}` (Brent's method if it stalls).
+/// at each step by [`corrected_step`] from `2P_{i-1} − P_{i-2}`; `s(P) = (S(P), S′(P))`.
 fn corrected_recursion(
     g: &[f64],
-    s: impl Fn(f64) -> f64,
+    s: impl Fn(f64) -> (f64, f64),
     out: &mut Vec<f64>,
 ) -> Result<(), ContactError> {
     let mut previous_g = 0.0;
     let mut previous_full = 0.0;
-    let mut p = 1.0;
-    for (i, &full) in g.iter().enumerate() {
+    let (mut p, mut p_before) = (1.0_f64, 1.0);
+    for &full in g {
         let full = finite("G", full)?;
         let step = full - previous_full;
         if step < 0.0 {
@@ -506,30 +565,11 @@ fn corrected_recursion(
                 reason: "must be non-decreasing in q",
             });
         }
-        let rhs = |x: f64| area_erf(previous_g + s(x) * step);
-        let mut x = p;
-        let mut converged = false;
-        for _ in 0..100 {
-            let next = rhs(x);
-            if (next - x).abs() <= 1e-15 * next.max(1e-300) + 1e-300 {
-                x = next;
-                converged = true;
-                break;
-            }
-            x = next;
-        }
-        if !converged {
-            x = brent(|y| y - rhs(y), 0.0, 1.0, DEFAULT_TOLERANCE)?;
-            if i > 0 && !(x.is_finite()) {
-                return Err(ContactError::NoConvergence {
-                    solver: "corrected Persson recursion",
-                    iterations: 100,
-                    residual: x,
-                });
-            }
-        }
-        p = x;
-        previous_g += s(p) * step;
+        // the guess extrapolated from the last two scales (P varies smoothly along the grid)
+        let guess = (2.0 * p - p_before).clamp(0.0, 1.0);
+        p_before = p;
+        p = corrected_step(previous_g, step, &s, guess)?;
+        previous_g += s(p).0 * step;
         previous_full = full;
         out.push(p);
     }
@@ -872,6 +912,37 @@ mod tests {
     use super::*;
     use crate::numerics::tolerance::{close, rounds_to, ALGEBRA, QUADRATURE};
     use crate::surface::SelfAffinePsd;
+
+    #[test]
+    fn corrected_step_solves_the_fixed_point() {
+        // Newton's iterate against Brent's root of P − F(P) (an independent solver), on both
+        // sides of Wang-Müser's S′ = 0 at P = 1/√6 and from poor guesses
+        let wm = |p: f64| {
+            let p2 = p * p;
+            (
+                5.0 / 9.0 - 2.0 / 9.0 * p2 + 6.0 / 9.0 * p2 * p2,
+                p * (-4.0 / 9.0 + 24.0 / 9.0 * p2),
+            )
+        };
+        for (g0, increment) in [
+            (0.0, 1e-4),
+            (0.01, 0.05),
+            (0.3, 0.2),
+            (2.0, 1.0),
+            (50.0, 30.0),
+        ] {
+            let root = brent(|y| y - area_erf(g0 + wm(y).0 * increment), 0.0, 1.0, 1e-15).unwrap();
+            for guess in [0.0, 0.5, 1.0, root] {
+                let p = corrected_step(g0, increment, wm, guess).unwrap();
+                let residual = (p - area_erf(g0 + wm(p).0 * increment)).abs();
+                assert!(
+                    residual <= 2e-15 * p,
+                    "G0 {g0}, guess {guess}: residual {residual}"
+                );
+                assert!((p - root).abs() <= 1e-13 * root, "G0 {g0}: {p} vs {root}");
+            }
+        }
+    }
 
     fn zener(e0: f64, einf: f64, tau: f64) -> impl Fn(f64) -> (f64, f64) {
         move |w: f64| {

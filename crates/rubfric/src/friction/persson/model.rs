@@ -40,7 +40,7 @@ use super::anisotropic::{AngularRule, DirectionalIntegrals};
 use super::flash_march::{FlashPlan, FlashSetting, HeatSum, TemperatureSolver};
 use super::grid::{GridOptions, ScaleGrid};
 use super::tables::{AngularTables, TableOptions};
-use crate::contact::persson::{area_erf, AngularQuadrature};
+use crate::contact::persson::{corrected_step, AngularQuadrature};
 use crate::friction::shear::ShearLaw;
 use crate::friction::{
     Conditions, Contribution, Diagnostic, FrictionError, FrictionModel, FrictionResult, ScaleTable,
@@ -78,6 +78,16 @@ impl Correction {
             Correction::Linear { gamma } => gamma + (1.0 - gamma) * p * p,
             Correction::WangMuser => 5.0 / 9.0 - 2.0 / 9.0 * p * p + 2.0 / 3.0 * p.powi(4),
         }
+    }
+
+    /// `(S(P), S′(P))`, for [`crate::contact::persson::corrected_step`].
+    fn factor_and_slope(&self, p: f64) -> (f64, f64) {
+        let slope = match *self {
+            Correction::None => 0.0,
+            Correction::Linear { gamma } => 2.0 * (1.0 - gamma) * p,
+            Correction::WangMuser => p * (-4.0 / 9.0 + 8.0 / 3.0 * p * p),
+        };
+        (self.factor(p), slope)
     }
 
     /// `(s₀, s₂)` with `S = s₀ + s₂ P²` for the corrections of that form (`None`, `Linear`);
@@ -905,17 +915,12 @@ impl PerssonModel {
                 let g_integrand = q3c_g * b * b * squared;
                 let step = own_weight * g_integrand;
                 let (g, p) = if wang_muser {
-                    // G_i = G_{i−1} + S(P_i) ΔG_i, solved by fixed point from P_{i−1}
+                    // G_i = G_{i−1} + S(P_i) ΔG_i, solved from P_{i−1} (contact::persson)
                     let full = base - g_previous + step;
-                    let mut p = p_previous;
-                    for _ in 0..200 {
-                        let next = area_erf(g_previous + correction.factor(p) * full);
-                        if (next - p).abs() <= 1e-15 * next {
-                            p = next;
-                            break;
-                        }
-                        p = next;
-                    }
+                    let s = |p| correction.factor_and_slope(p);
+                    let p = corrected_step(g_previous, full, s, p_previous).map_err(|e| {
+                        FrictionError::Numerics(format!("Wang-Müser contact area: {e}"))
+                    })?;
                     (g_previous + correction.factor(p) * full, p)
                 } else {
                     let g = base + step;
