@@ -96,6 +96,44 @@ fn elastic_compound_has_no_hysteresis() {
 }
 
 #[test]
+fn elastic_contact_area_matches_the_contact_module_for_every_correction() {
+    // An elastic compound: G(q) = (π/4)(E*/σ₀)² ∫ q³C dq. The model's A/A₀ at q1 (angular
+    // tables, its grid and march) against contact::persson's area on a fine uniform grid of
+    // the same spectrum (closed-form G, its own recursion) for each correction. The linear
+    // correction weights the friction integrand only (the area stays erf's); Wang-Müser's
+    // enters the area recursion, which is first order in the G steps, so the contact grid is
+    // fine (20 000 steps).
+    use crate::contact::persson::{area, AreaVariant, Scales};
+    let (e, pressure) = (5e6, 3e5);
+    let elastic = PronySeries::new(e, vec![]).unwrap();
+    let wlf = Arc::new(Wlf::new(8.86, 101.6, T_REF).unwrap());
+    let c = Compound::new("elastic", Arc::new(elastic), wlf, 0.5).unwrap();
+    let psd = road();
+    let scales = Scales::new(psd.as_ref(), 20_000).unwrap();
+    let g = scales.elastic_g(e / (1.0 - 0.25), pressure).unwrap();
+    let cases = [
+        (Correction::None, AreaVariant::Erf),
+        (Correction::Linear { gamma: 0.45 }, AreaVariant::Erf),
+        (Correction::WangMuser, AreaVariant::WangMuser),
+    ];
+    for (correction, variant) in cases {
+        let options = PerssonOptions {
+            correction,
+            ..Default::default()
+        };
+        let m = model(c.clone(), psd.clone(), options);
+        let r = m.evaluate(&Conditions::new(1e-2, T_REF, pressure)).unwrap();
+        let expected = *area(&g, variant).unwrap().last().unwrap();
+        // measured 3.5e-7 (erf) and 5.8e-8 (Wang-Müser)
+        assert!(
+            (r.area_ratio / expected - 1.0).abs() < 1e-5,
+            "{correction:?}: {} vs {expected}",
+            r.area_ratio
+        );
+    }
+}
+
+#[test]
 fn time_temperature_superposition_holds_exactly_without_flash() {
     // μ(v, T) = μ(a_T v, T_ref): the model sees temperature only through a_T.
     let m = model(tabulated_compound(), road(), PerssonOptions::default());
