@@ -755,6 +755,7 @@ impl PerssonModel {
     /// nodes that have no dependence between nodes except the running sums of `G` and `μ`,
     /// so that the processor pipelines the table lookups and `erf` evaluations; the head of
     /// the near-cut-off segment, where `P = 1`, by a Gauss rule ([`ISOTHERMAL_HEAD`]).
+    #[inline(always)]
     fn isothermal(
         &self,
         c: &Conditions,
@@ -826,6 +827,22 @@ impl PerssonModel {
             area_ratio,
             surface_temperature: c.temperature,
         })
+    }
+
+    /// [`Self::isothermal`] compiled for AVX2 (four-wide vectors in its passes; the same
+    /// arithmetic, no fused multiply-adds, so the same results bit for bit).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn isothermal_avx2(
+        &self,
+        c: &Conditions,
+        tables: &AngularTables,
+        heads: &[[(f64, f64); 3]],
+        shift: TemperatureShift,
+        correction: (f64, f64),
+        scratch: &mut Scratch,
+    ) -> Result<Outcome, FrictionError> {
+        self.isothermal(c, tables, heads, shift, correction, scratch)
     }
 
     /// The march up the grid; see the module documentation. `background` is the compound's
@@ -1060,10 +1077,54 @@ impl PerssonModel {
             (Spectrum::Isotropic { tables, heads, .. }, Some(s))
                 if self.options.flash.is_none() =>
             {
+                #[cfg(target_arch = "x86_64")]
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    // SAFETY: the processor has AVX2 (checked on the line above), the only
+                    // requirement of a `target_feature` function.
+                    unsafe { self.isothermal_avx2(conditions, tables, heads, shift, s, scratch)? }
+                } else {
+                    self.isothermal(conditions, tables, heads, shift, s, scratch)?
+                }
+                #[cfg(not(target_arch = "x86_64"))]
                 self.isothermal(conditions, tables, heads, shift, s, scratch)?
             }
             _ => self.fast_march(conditions, shift, scratch, None)?,
         };
         self.result(conditions, outcome, shift)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_isothermal_path_is_bit_identical() {
+        // the AVX2 copy only widens the vectors of the same arithmetic (no fused
+        // multiply-adds): the results agree to the last bit
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let compound = crate::material::builtin::compound("sbr_tread").unwrap();
+        let road = crate::surface::builtin::surface("asphalt_sharp").unwrap();
+        let m = PerssonModel::new(compound, Arc::new(road.psd), PerssonOptions::default()).unwrap();
+        let Spectrum::Isotropic { tables, heads, .. } = &m.spectrum else {
+            unreachable!()
+        };
+        let s = m.options.correction.quadratic_coefficients().unwrap();
+        let mut scratch = Scratch::default();
+        for v in [1e-8, 1e-3, 1.0, 100.0] {
+            let c = Conditions::new(v, 293.15, 3e5);
+            let shift = m.compound.shift_at(c.temperature).unwrap();
+            let a = m
+                .isothermal(&c, tables, heads, shift, s, &mut scratch)
+                .unwrap();
+            // SAFETY: AVX2 checked above
+            let b =
+                unsafe { m.isothermal_avx2(&c, tables, heads, shift, s, &mut scratch) }.unwrap();
+            assert_eq!(a.mu_visc.to_bits(), b.mu_visc.to_bits(), "v = {v}");
+            assert_eq!(a.area_ratio.to_bits(), b.area_ratio.to_bits(), "v = {v}");
+        }
     }
 }
