@@ -450,17 +450,7 @@ pub fn area_into(g: &[f64], variant: AreaVariant, out: &mut Vec<f64>) -> Result<
             let solution = solve_diffusion(g, &DiffusionOptions::default())?;
             out.extend_from_slice(&solution.area);
         }
-        AreaVariant::WangMuser => {
-            let gamma = 5.0 / 9.0;
-            let s = |p: f64| {
-                let p2 = p * p;
-                (
-                    gamma - 2.0 / 9.0 * p2 + (11.0 / 9.0 - gamma) * p2 * p2,
-                    p * (-4.0 / 9.0 + 4.0 * (11.0 / 9.0 - gamma) * p2),
-                )
-            };
-            corrected_recursion(g, s, out)?
-        }
+        AreaVariant::WangMuser => corrected_recursion(g, wang_muser_factor, out)?,
         AreaVariant::YangPersson { gamma } => {
             if !(gamma.is_finite() && gamma > 0.0 && gamma <= 1.0) {
                 return Err(ContactError::BadParameter {
@@ -469,8 +459,7 @@ pub fn area_into(g: &[f64], variant: AreaVariant, out: &mut Vec<f64>) -> Result<
                     reason: "must lie in (0, 1]",
                 });
             }
-            let s = |p: f64| (gamma + (1.0 - gamma) * p * p, 2.0 * (1.0 - gamma) * p);
-            corrected_recursion(g, s, out)?
+            corrected_recursion(g, |p| linear_factor(gamma, p), out)?
         }
     }
     Ok(())
@@ -488,6 +477,24 @@ pub fn area(g: &[f64], variant: AreaVariant) -> Result<Vec<f64>, ContactError> {
     let mut out = Vec::with_capacity(g.len());
     area_into(g, variant, &mut out)?;
     Ok(out)
+}
+
+/// Wang-Müser's correction `S(P) = γ − (2/9)P² + (11/9 − γ)P⁴`, `γ = 5/9` (Wang and Müser
+/// 2017; see the module documentation), and `S′(P)`.
+#[inline]
+pub fn wang_muser_factor(p: f64) -> (f64, f64) {
+    const GAMMA: f64 = 5.0 / 9.0;
+    let p2 = p * p;
+    (
+        GAMMA - 2.0 / 9.0 * p2 + (11.0 / 9.0 - GAMMA) * p2 * p2,
+        p * (-4.0 / 9.0 + 4.0 * (11.0 / 9.0 - GAMMA) * p2),
+    )
+}
+
+/// The linear (Yang-Persson) correction `S(P) = γ + (1 − γ)P²` and `S′(P)`.
+#[inline]
+pub fn linear_factor(gamma: f64, p: f64) -> (f64, f64) {
+    (gamma + (1.0 - gamma) * p * p, 2.0 * (1.0 - gamma) * p)
 }
 
 /// One step of the corrected recursion: the `P` with `P = F(P) = erf(1/(2√(G₀ + S(P) ΔĜ)))`
@@ -924,6 +931,29 @@ mod tests {
                 p * (-4.0 / 9.0 + 24.0 / 9.0 * p2),
             )
         };
+        // the library's factors: S as written in the module documentation, S′ its derivative
+        // (central differences, error h²S‴/6 < 1e-10)
+        let h = 1e-5;
+        for p in [0.1, 0.41, 0.9] {
+            assert!(
+                (wang_muser_factor(p).0 - wm(p).0).abs() < 1e-15,
+                "WM S({p})"
+            );
+            let (s, ds) = (|p| wang_muser_factor(p).0, wang_muser_factor(p).1);
+            assert!(
+                (ds - (s(p + h) - s(p - h)) / (2.0 * h)).abs() < 1e-9,
+                "WM S′({p})"
+            );
+            let (s, ds) = (|p| linear_factor(0.42, p).0, linear_factor(0.42, p).1);
+            assert!(
+                (s(p) - (0.42 + 0.58 * p * p)).abs() < 1e-15,
+                "linear S({p})"
+            );
+            assert!(
+                (ds - (s(p + h) - s(p - h)) / (2.0 * h)).abs() < 1e-9,
+                "linear S′({p})"
+            );
+        }
         for (g0, increment) in [
             (0.0, 1e-4),
             (0.01, 0.05),

@@ -40,7 +40,9 @@ use super::anisotropic::{AngularRule, DirectionalIntegrals};
 use super::flash_march::{FlashPlan, FlashSetting, HeatSum, TemperatureSolver};
 use super::grid::{GridOptions, ScaleGrid};
 use super::tables::{AngularTables, TableOptions};
-use crate::contact::persson::{corrected_step, AngularQuadrature};
+use crate::contact::persson::{
+    corrected_step, linear_factor, wang_muser_factor, AngularQuadrature,
+};
 use crate::friction::shear::ShearLaw;
 use crate::friction::{
     Conditions, Contribution, Diagnostic, FrictionError, FrictionModel, FrictionResult, ScaleTable,
@@ -72,22 +74,24 @@ pub enum Correction {
 
 impl Correction {
     /// `S(P)`.
+    #[inline]
     pub fn factor(&self, p: f64) -> f64 {
         match *self {
             Correction::None => 1.0,
-            Correction::Linear { gamma } => gamma + (1.0 - gamma) * p * p,
-            Correction::WangMuser => 5.0 / 9.0 - 2.0 / 9.0 * p * p + 2.0 / 3.0 * p.powi(4),
+            Correction::Linear { gamma } => linear_factor(gamma, p).0,
+            Correction::WangMuser => wang_muser_factor(p).0,
         }
     }
 
-    /// `(S(P), S′(P))`, for [`crate::contact::persson::corrected_step`].
+    /// `(S(P), S′(P))` (the contact module's corrections), for
+    /// [`crate::contact::persson::corrected_step`].
+    #[inline]
     fn factor_and_slope(&self, p: f64) -> (f64, f64) {
-        let slope = match *self {
-            Correction::None => 0.0,
-            Correction::Linear { gamma } => 2.0 * (1.0 - gamma) * p,
-            Correction::WangMuser => p * (-4.0 / 9.0 + 8.0 / 3.0 * p * p),
-        };
-        (self.factor(p), slope)
+        match *self {
+            Correction::None => (1.0, 0.0),
+            Correction::Linear { gamma } => linear_factor(gamma, p),
+            Correction::WangMuser => wang_muser_factor(p),
+        }
     }
 
     /// `(s₀, s₂)` with `S = s₀ + s₂ P²` for the corrections of that form (`None`, `Linear`);
