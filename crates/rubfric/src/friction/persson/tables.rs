@@ -90,8 +90,8 @@ impl AngularTables {
         ln_omega: f64,
         model: &dyn ModulusModel,
     ) -> Result<(f64, f64), FrictionError> {
-        if ln_omega >= self.ln_range.0 && ln_omega <= self.ln_range.1 {
-            Ok(self.integrals.eval_inside(ln_omega))
+        if self.covers(ln_omega, ln_omega) {
+            Ok(self.inside(ln_omega))
         } else {
             self.outside(ln_omega, model)
         }
