@@ -237,20 +237,17 @@ fn assert_fast_path_agrees(m: &PerssonModel, velocities: &[f64], what: &str) {
         let c = Conditions::new(v, T_REF, 3e5);
         let fast = m.evaluate(&c).unwrap();
         let reference = m.evaluate_reference(&c, 4.0).unwrap();
-        let err = (fast.mu / reference.mu - 1.0).abs();
-        assert!(
-            err < 1e-4,
-            "{what}, v = {v}: {} vs {} ({err:.1e})",
-            fast.mu,
-            reference.mu
-        );
-        let err_a = (fast.area_ratio / reference.area_ratio - 1.0).abs();
-        assert!(
-            err_a < 1e-4,
-            "{what}, v = {v}: area {} vs {}",
-            fast.area_ratio,
-            reference.area_ratio
-        );
+        let quantities = [
+            ("mu", fast.mu, reference.mu),
+            ("area", fast.area_ratio, reference.area_ratio),
+        ];
+        for (quantity, a, b) in quantities {
+            let err = (a / b - 1.0).abs();
+            assert!(
+                err < 1e-4,
+                "{what}, v = {v}: {quantity} {a} vs {b} ({err:.1e})"
+            );
+        }
     }
 }
 
