@@ -756,9 +756,10 @@ impl PerssonModel {
 
     /// The march without flash heating and with a local correction factor (no recursion):
     /// the arithmetic of [`Self::march`] (tested to agree to 1e-7), reorganised into passes over the
-    /// nodes that have no dependence between nodes except the running sums of `G` and `μ`,
-    /// so that the processor pipelines the table lookups and `erf` evaluations; the head of
-    /// the near-cut-off segment, where `P = 1`, by a Gauss rule ([`ISOTHERMAL_HEAD`]).
+    /// nodes that have no dependence between nodes except the running sum of `G` (μ is one
+    /// weighted sum at the end), so that the processor pipelines the table lookups and `erf`
+    /// evaluations; the head of the near-cut-off segment, where `P = 1`, by a Gauss rule
+    /// ([`ISOTHERMAL_HEAD`]) tabulated at preparation.
     #[inline(always)]
     fn isothermal(
         &self,
