@@ -23,6 +23,19 @@
 //!
 //! [`TemperatureSolver`] then solves `T_i = F(T_i)` by a secant iteration that remembers the
 //! slope of `F` from the node before.
+//!
+//! The coarse scales barely heat: below some `q` the rise `T_i − T₀` is far below the
+//! solver's tolerance, and there `T_i = T₀` passes the solver's own test `|F(T) − T| ≤ tol`.
+//! [`RiseBound`] proves it from the heat sources at `T₀` without the heat sums: with
+//! `g = π t_i K(q_k/q_i, β_i)` and `0 ≤ K(r, β) ≤ K(0, β) = (1 − e^{−β²})/β²` (`erfcx` falls,
+//! so `K` falls with `r`) `≤ min(2/(2 + β²), 1/β²)` (from `e^{−x} ≥ (2 − x)/(2 + x)`, `x ≥ 0`),
+//!
+//! ```text
+//! |T_i − T₀| ≤ t_i min(2/(2 + β_i²), 1/β_i²) Σ_{k≤i} ŵ_k |H_k|,   ŵ_k = max_{j≥k} |w_k^{(j)}|,
+//! ```
+//!
+//! a running sum. The fast march keeps `T₀` on the scales up to the first where the bound
+//! exceeds the tolerance (their heat enters the moments as usual) and solves from there.
 
 use super::flash::{kernel, separable_kernel, SEPARABLE_TERMS};
 use super::grid::ScaleGrid;
@@ -44,6 +57,8 @@ pub struct FlashPlan {
     corrections: Vec<(usize, [f64; SEPARABLE_TERMS])>,
     /// `(q_{i−1}/q_i)ⁿ`, `n = 0..SEPARABLE_TERMS` (unused at node 0).
     decay: Vec<[f64; SEPARABLE_TERMS]>,
+    /// `ŵ_k = max_{i≥k} |w_k^{(i)}|`, for [`RiseBound`].
+    max_weight: Vec<f64>,
 }
 
 impl FlashPlan {
@@ -54,6 +69,7 @@ impl FlashPlan {
         let mut weight = vec![0.0; n];
         grid.partial_weights(n - 1, |k, w| weight[k] += w);
         let mut own_weight = vec![q[0] - grid.cutoff()];
+        let mut max_weight = vec![own_weight[0].abs(); n];
         let mut first = vec![0, 0];
         let mut corrections = Vec::new();
         let mut partial = vec![0.0; n];
@@ -61,6 +77,10 @@ impl FlashPlan {
             partial[..=i].fill(0.0);
             grid.partial_weights(i, |k, w| partial[k] += w);
             own_weight.push(partial[i]);
+            for (m, w) in max_weight[..i].iter_mut().zip(&partial) {
+                *m = m.max(w.abs());
+            }
+            max_weight[i] = partial[i].abs();
             for k in 0..i {
                 let delta = partial[k] - weight[k];
                 if delta.abs() > 1e-14 * weight[k].abs() {
@@ -78,6 +98,7 @@ impl FlashPlan {
             first,
             corrections,
             decay,
+            max_weight,
         }
     }
 }
@@ -154,13 +175,68 @@ impl<'a> HeatSum<'a> {
     }
 
     /// `(E_i, σ_i)` at node `i` from the heat sources `heat[..i]` (called for `i = start,
-    /// start + 1, …` in order: the separable sum accumulates `heat[i − 1]`).
+    /// start + 1, …` in order, or [`Self::pass`] instead: the separable sum accumulates
+    /// `heat[i − 1]`).
     #[inline]
     pub fn at_node(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
         match self {
             HeatSum::Direct { grid, setting } => direct(grid, setting, i, heat),
             HeatSum::Separable(sum) => sum.at_node(i, heat),
         }
+    }
+
+    /// Node `i` without its sums: what [`Self::at_node`] accumulates, for a node whose
+    /// temperature is known (the scales that [`RiseBound`] keeps at `T₀`).
+    #[inline]
+    pub fn pass(&mut self, i: usize, heat: &[f64]) {
+        if let HeatSum::Separable(sum) = self {
+            sum.advance(i, heat);
+        }
+    }
+
+    /// The bound on the rise of the scales at `T₀`, for the separable sum (the fast path;
+    /// with the lateral loss, the case the bound is derived for).
+    pub fn rise_bound(&self) -> Option<RiseBound<'a>> {
+        match self {
+            HeatSum::Direct { .. } => None,
+            HeatSum::Separable(sum) => Some(RiseBound {
+                max_weight: &sum.plan.max_weight,
+                q: sum.q,
+                b: sum.b,
+                dwell_times_q: sum.dwell_times_q,
+                sources: 0.0,
+            }),
+        }
+    }
+}
+
+/// The bound of the module documentation on `|T_i − T₀|` while every scale up to `i` is at
+/// `T₀`: fed the heat sources `H_i` in order by [`Self::admits`].
+pub struct RiseBound<'a> {
+    max_weight: &'a [f64],
+    q: &'a [f64],
+    /// `β_i² = b q_i`, `t_i q_i = f π/v`, as in [`SeparableSum`].
+    b: f64,
+    dwell_times_q: f64,
+    /// `Σ_{k≤i} ŵ_k |H_k|`.
+    sources: f64,
+}
+
+impl RiseBound<'_> {
+    /// Adds the heat source `H_i` of node `i` at `T₀` (nodes in order); the bound on
+    /// `|T_i − T₀|`.
+    #[inline]
+    pub fn add(&mut self, i: usize, heat: f64) -> f64 {
+        self.sources += self.max_weight[i] * heat.abs();
+        let (q, beta_squared) = (self.q[i], self.b * self.q[i]);
+        let kernel = (2.0 / (2.0 + beta_squared)).min(1.0 / beta_squared);
+        self.dwell_times_q / q * kernel * self.sources
+    }
+
+    /// [`Self::add`], and whether the bound is within `tolerance`.
+    #[inline]
+    pub fn admits(&mut self, i: usize, heat: f64, tolerance: f64) -> bool {
+        self.add(i, heat) <= tolerance
     }
 }
 
@@ -221,14 +297,19 @@ impl<'a> SeparableSum<'a> {
             .iter()
             .map(|(k, p)| heat[*k] * dot(&c, p))
             .sum();
-        // M(i) = (q_{i−1}/q_i)ⁿ (M(i−1) + W_{i−1} H_{i−1})
+        self.advance(i, heat);
+        (dot(&c, &self.moments) + corrected, own)
+    }
+
+    /// `M(i) = (q_{i−1}/q_i)ⁿ (M(i−1) + W_{i−1} H_{i−1})`.
+    #[inline]
+    fn advance(&mut self, i: usize, heat: &[f64]) {
         if i > self.start {
-            let added = plan.weight[i - 1] * heat[i - 1];
-            for (m, d) in self.moments.iter_mut().zip(&plan.decay[i]) {
+            let added = self.plan.weight[i - 1] * heat[i - 1];
+            for (m, d) in self.moments.iter_mut().zip(&self.plan.decay[i]) {
                 *m = d * (*m + added);
             }
         }
-        (dot(&c, &self.moments) + corrected, own)
     }
 }
 
@@ -358,6 +439,47 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn rise_bound_bounds_the_rise_from_the_direct_sum() {
+        // every node at T₀ with the heat sources `heat`: the rise (E_i + σ_i H_i)/π by the
+        // definition (one kernel per node) never exceeds the bound, and the bound is close
+        // where it matters (measured: 2.9x the rise at the last node, 2.1x at 100 m/s)
+        let grid = ScaleGrid::new(1e3, 1e8, &[3e4, 1e6], GridOptions::default());
+        let plan = FlashPlan::new(&grid);
+        let h = heat(grid.wavevectors());
+        for v in [1e-8, 1e-4, 1e-2, 1.0, 100.0] {
+            let setting = FlashSetting {
+                velocity: v,
+                diffusivity: 1.3e-7,
+                dwell_factor: 1.0,
+                lateral_loss: true,
+            };
+            let fast = HeatSum::new(&grid, Some(&plan), setting, 0);
+            let mut bound = fast.rise_bound().expect("separable");
+            let mut slow = HeatSum::new(&grid, None, setting, 0);
+            let mut ratio = 0.0;
+            for i in 0..grid.len() {
+                let (e, s) = slow.at_node(i, &h);
+                let rise = (e + s * h[i]) / PI;
+                let b = bound.add(i, h[i]);
+                assert!(
+                    rise <= b,
+                    "v = {v}, node {i}: rise {rise} above the bound {b}"
+                );
+                ratio = b / rise;
+            }
+            assert!(ratio < 4.0, "v = {v}: bound {ratio} times the rise");
+        }
+        // the direct sum has no bound
+        let setting = FlashSetting {
+            velocity: 1.0,
+            diffusivity: 1.3e-7,
+            dwell_factor: 1.0,
+            lateral_loss: true,
+        };
+        assert!(HeatSum::new(&grid, None, setting, 0).rise_bound().is_none());
     }
 
     #[test]

@@ -24,8 +24,12 @@
 //! **Fast paths.** Both skip the start of the near-cut-off segment, where `P = 1` to
 //! rounding: the flash march below `(q − q_L)/q_L = min(10⁻⁷, 10⁻⁶/γ)` (a contribution
 //! below 1e-7), the isothermal passes below `min(10⁻³, 10⁻³/γ)`, integrated there by a Gauss
-//! rule (`ISOTHERMAL_HEAD`); `γ = dG/dx` at the cut-off. [`PerssonModel::profile`] and the
-//! reference path march every node, and the tests hold the fast paths to them. A velocity
+//! rule (`ISOTHERMAL_HEAD`); `γ = dG/dx` at the cut-off. The fast flash march keeps `T₀` on
+//! the coarse scales up to the first whose rise may reach the temperature tolerance (a bound
+//! from the heat sources at `T₀`, [`super::flash_march::RiseBound`]; at 1 m/s on the built-in
+//! road 31 of 219 scales, below about 0.1 mm/s all of them). [`PerssonModel::profile`] marches
+//! every node (with that bound), the reference path every node and solves each temperature,
+//! and the tests hold the fast paths to them. A velocity
 //! sweep ([`FrictionModel::evaluate_velocities`]) shifts once per temperature and reuses its
 //! work buffers.
 //!
@@ -915,6 +919,12 @@ impl PerssonModel {
             };
             (flash.tolerance, HeatSum::new(grid, plan, setting, start))
         });
+        // the scales below the first whose flash rise may reach the tolerance stay at T₀
+        // (flash_march::RiseBound; the fast path's separable sums only)
+        let mut at_background = match (&path, &heat_sum) {
+            (Path::Fast(_), Some((_, sum))) => sum.rise_bound(),
+            _ => None,
+        };
         let mut solver = TemperatureSolver::default();
         let erf = ErfTable::get();
         let heat_factor = match self.thermal {
@@ -959,26 +969,45 @@ impl PerssonModel {
             let heat_per_loss = heat_factor * q3c[i] * q[i];
             let trial = match heat_sum.as_mut() {
                 Some((tolerance, sum)) => {
-                    // heat from the coarser scales (fixed), the kernel weight of this scale's own
-                    // heat, and a guess of that heat extrapolated from the last two scales
-                    let (earlier, own) = sum.at_node(i, heat);
-                    let predicted = match i - start {
-                        0 => 0.0,
-                        1 => heat[i - 1],
-                        _ if heat[i - 2] > 0.0 => {
-                            heat[i - 1] * (heat[i - 1] / heat[i - 2]).clamp(0.5, 2.0)
+                    let kept = match at_background.as_mut() {
+                        Some(bound) => {
+                            let trial = node(background)?;
+                            if bound.admits(i, heat_per_loss * trial.loss, *tolerance) {
+                                sum.pass(i, heat);
+                                Some(trial)
+                            } else {
+                                // solved from here on (this evaluation at T₀ is discarded)
+                                at_background = None;
+                                None
+                            }
                         }
-                        _ => heat[i - 1],
+                        None => None,
                     };
-                    // × 1/π, not ÷ π: two divisions fewer on the march's dependent chain
-                    let guess = c.temperature + (earlier + own * predicted) * FRAC_1_PI;
-                    let (t, trial) = solver.solve(guess, c.temperature, *tolerance, |t: f64| {
-                        let trial = node(self.compound.shift_at(t)?)?;
-                        let heat = heat_per_loss * trial.loss;
-                        Ok((c.temperature + (earlier + own * heat) * FRAC_1_PI, trial))
-                    })?;
-                    temperature = t;
-                    trial
+                    if let Some(trial) = kept {
+                        trial
+                    } else {
+                        // heat from the coarser scales (fixed), the kernel weight of this scale's own
+                        // heat, and a guess of that heat extrapolated from the last two scales
+                        let (earlier, own) = sum.at_node(i, heat);
+                        let predicted = match i - start {
+                            0 => 0.0,
+                            1 => heat[i - 1],
+                            _ if heat[i - 2] > 0.0 => {
+                                heat[i - 1] * (heat[i - 1] / heat[i - 2]).clamp(0.5, 2.0)
+                            }
+                            _ => heat[i - 1],
+                        };
+                        // × 1/π, not ÷ π: two divisions fewer on the march's dependent chain
+                        let guess = c.temperature + (earlier + own * predicted) * FRAC_1_PI;
+                        let (t, trial) =
+                            solver.solve(guess, c.temperature, *tolerance, |t: f64| {
+                                let trial = node(self.compound.shift_at(t)?)?;
+                                let heat = heat_per_loss * trial.loss;
+                                Ok((c.temperature + (earlier + own * heat) * FRAC_1_PI, trial))
+                            })?;
+                        temperature = t;
+                        trial
+                    }
                 }
                 None => node(background)?,
             };

@@ -304,6 +304,43 @@ fn fast_paths_equal_the_general_march() {
     }
 }
 
+#[test]
+fn scales_whose_rise_is_below_the_tolerance_stay_at_the_background_temperature() {
+    // at 1 µm/s the flash rise is ~1e-9 K (reference path), far below the 1e-5 K tolerance:
+    // the fast march proves it scale by scale (flash_march::RiseBound) and keeps T₀, so the
+    // result is the isothermal march's to the last bit (the general march over every scale)
+    let flash = PerssonOptions {
+        flash: Some(FlashOptions::default()),
+        ..Default::default()
+    };
+    let hot = model(tabulated_compound(), road(), flash);
+    let cold = model(tabulated_compound(), road(), PerssonOptions::default());
+    let c = Conditions::new(1e-6, T_REF, 3e5);
+    let (a, b) = (hot.profile(&c).unwrap().0, cold.profile(&c).unwrap().0);
+    assert_eq!((a.mu, a.area_ratio), (b.mu, b.area_ratio));
+    let fast = hot.evaluate(&c).unwrap();
+    assert_eq!(fast.diagnostics[0].value, T_REF);
+    // the fast paths' own difference (their first scales; fast_paths_equal_the_general_march;
+    // measured 4.1e-9)
+    let err = (fast.mu / cold.evaluate(&c).unwrap().mu - 1.0).abs();
+    assert!(err < 1e-7, "{err:.1e}");
+    let reference = hot.evaluate_reference(&c, 1.0).unwrap();
+    let rise = reference.diagnostics[0].value - T_REF;
+    assert!(rise > 0.0 && rise < 1e-7, "reference rise {rise} K");
+    // at 1 m/s the coarse scales stay at T₀ and the fine ones are solved: the profile
+    // leaves T₀ at some scale in the lower half (the 73rd of 260, measured)
+    let (_, profile) = hot.profile(&Conditions::new(1.0, T_REF, 3e5)).unwrap();
+    let kept = profile
+        .temperature
+        .iter()
+        .take_while(|&&t| t == T_REF)
+        .count();
+    assert!(
+        kept > 0 && kept < profile.temperature.len() / 2,
+        "{kept} scales kept"
+    );
+}
+
 mod anisotropic {
     //! The model on anisotropic spectra `C(q, φ)` (Carbone, Lorenz, Persson 2009).
     use super::*;
