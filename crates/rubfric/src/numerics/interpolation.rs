@@ -14,12 +14,17 @@
 use super::NumericsError;
 
 /// The cell `⌊u⌋` of a uniform table, clamped to `0..=last` (`u` in cell units; `NaN` gives
-/// 0). Clamped as a float (`maxsd`, `minsd`; `NaN.max(0.0) = 0`) and converted through
-/// `i64`: Rust's saturating `f64 as usize` costs about twice the instructions of
-/// `f64 as i64` on x86-64, which counts in the hot loops.
+/// 0). Clamped as a float (`maxsd`, `minsd`; `NaN.max(0.0) = 0`), then truncated by one
+/// `cvttsd2si`: the clamp already guarantees what Rust's saturating `as` conversion tests for
+/// (NaN, out of range), and those tests cost 9 % of the instructions of the isothermal
+/// Persson curve (2.26M → 2.05M per 100 velocities, cachegrind).
 #[inline(always)]
 pub fn cell_index(u: f64, last: usize) -> usize {
-    u.max(0.0).min(last as f64) as i64 as usize
+    let clamped = u.max(0.0).min(last as f64);
+    // SAFETY: `clamped` is a number in [0, last] (max/min return the non-NaN operand, and
+    // ±∞ clamp to the ends), and `last` is a table length, far below 2⁶³: the truncation is
+    // in range for i64, the one requirement of `to_int_unchecked`.
+    unsafe { clamped.to_int_unchecked::<i64>() as usize }
 }
 /// What an interpolant returns outside its data range.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -488,6 +493,25 @@ mod tests {
     use super::*;
     use crate::numerics::tolerance::{close, ALGEBRA};
     use proptest::prelude::*;
+
+    #[test]
+    fn cell_index_clamps_every_input() {
+        let cases = [
+            (2.7, 2),
+            (0.0, 0),
+            (0.999, 0),
+            (7.0, 7),
+            (7.5, 7),
+            (-3.2, 0),
+            (1e300, 7),
+            (f64::INFINITY, 7),
+            (f64::NEG_INFINITY, 0),
+            (f64::NAN, 0),
+        ];
+        for (u, k) in cases {
+            assert_eq!(cell_index(u, 7), k, "u = {u}");
+        }
+    }
 
     #[test]
     fn reproduces_nodes_and_linear_data() {
