@@ -45,19 +45,24 @@ impl ErfTable {
     /// `erf(x)`, as [`erf_fast`].
     #[inline(always)]
     pub fn erf(&self, x: f64) -> f64 {
-        let a = x.abs();
-        let value = if a >= ERF_MAX {
+        self.erf_positive(x.abs()).copysign(x)
+    }
+
+    /// [`Self::erf`] for `x ≥ 0` (no sign handling: two instructions fewer in a loop that
+    /// knows the sign, like the Persson model's `erf(1/(2√G))`).
+    #[inline(always)]
+    pub fn erf_positive(&self, x: f64) -> f64 {
+        if x >= ERF_MAX {
             1.0
-        } else if a < ERF_STEP {
-            let x2 = a * a;
-            2.0 / PI.sqrt() * a * (1.0 - x2 / 3.0 + x2 * x2 / 10.0)
+        } else if x < ERF_STEP {
+            let x2 = x * x;
+            2.0 / PI.sqrt() * x * (1.0 - x2 / 3.0 + x2 * x2 / 10.0)
         } else {
-            let u = a * (1.0 / ERF_STEP);
+            let u = x * (1.0 / ERF_STEP);
             // u < ERF_MAX/h: the bound only lets the compiler drop the index check
             let k = cell_index(u, ERF_NODES - 2);
             horner3(&self.cells[k], u - k as f64)
-        };
-        value.copysign(x)
+        }
     }
 }
 

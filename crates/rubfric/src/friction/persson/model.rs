@@ -819,9 +819,9 @@ impl PerssonModel {
         }
         // erf(1/(2√G)) by the tabulated erf (3e-12 absolute; numerics::special)
         let erf = ErfTable::get();
-        let area_ratio = erf.erf(integrand[n - 1]);
+        let area_ratio = erf.erf_positive(integrand[n - 1]);
         for (x, &loss) in integrand[start..].iter_mut().zip(&loss[start..]) {
-            let p = erf.erf(*x);
+            let p = erf.erf_positive(*x);
             *x = (s0 + s2 * p * p) * p * loss;
         }
         for (x, &loss) in integrand[window..start]
@@ -957,7 +957,7 @@ impl PerssonModel {
                 } else {
                     let g = base + step;
                     // erf(1/(2√G)) by the tabulated erf (3e-12 absolute); G > 0
-                    (g, erf.erf(0.5 / g.sqrt()))
+                    (g, erf.erf_positive(0.5 / g.sqrt()))
                 };
                 Ok(Trial {
                     g_integrand,
