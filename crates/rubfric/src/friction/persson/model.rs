@@ -23,7 +23,7 @@
 //!
 //! **Fast paths.** Both skip the start of the near-cut-off segment, where `P = 1` to
 //! rounding: the flash march below `(q − q_L)/q_L = min(10⁻⁷, 10⁻⁶/γ)` (a contribution
-//! below 1e-7), the isothermal passes below `min(10⁻³, 10⁻³/γ)`, integrated there by a Gauss
+//! below 1e-7), the isothermal passes below `min(10⁻², 10⁻²/γ)`, integrated there by a Gauss
 //! rule (`ISOTHERMAL_HEAD`); `γ = dG/dx` at the cut-off. The fast flash march keeps `T₀` on
 //! the coarse scales up to the first whose rise may reach the temperature tolerance (a bound
 //! from the heat sources at `T₀`, [`super::flash_march::RiseBound`]; at 1 m/s on the built-in
@@ -220,21 +220,26 @@ const REFERENCE_RULE: AngularRule = AngularRule {
     s_min: 1e-15,
 };
 
-/// The head of the isothermal path: below `x = (q − q_L)/q_L = min(10⁻³, 10⁻³/γ)`, with
-/// `γ = dG/dx` at the cut-off, `G ≤ 10⁻³` (to 1e-3 of itself: `G` is linear in `x` there), so
-/// `P = 1` to rounding (`erfc(15.8) < 10⁻¹⁰⁰`) and the integrands are smooth functions of `q`
-/// on the scale of `q_L`; the path integrates `[q_L, q_start]` in closed form by
-/// [`head_rule`] instead of marching the ~30 nodes of the near-cut-off segment there (whose
-/// log-spaced grid exists to resolve a drop of `P` that cannot happen below `G = 10⁻³`).
-const ISOTHERMAL_HEAD: f64 = 1e-3;
+/// The head of the isothermal path: below `x = (q − q_L)/q_L = min(10⁻², 10⁻²/γ)`, with
+/// `γ = dG/dx` at the cut-off, `G ≤ 10⁻²` (to 1e-2 of itself: `G` is linear in `x` there), so
+/// `P = 1` to `erfc(5) = 1.5·10⁻¹²` and the integrands are smooth functions of `q` on the
+/// scale of `q_L`; the path integrates `[q_L, q_start]` by [`head_rule`] instead of marching
+/// the ~40 nodes of the near-cut-off segment there (whose log-spaced grid exists to resolve a
+/// drop of `P` that cannot happen below `G = 10⁻²`). It was 10⁻³ with a 3-point rule; 10⁻²
+/// skips 8 more nodes at 1 m/s on the built-in road (2.3 % of the instructions of a curve)
+/// and moves μ by 3e-10 against the march over every node (test
+/// `fast_paths_equal_the_general_march`).
+const ISOTHERMAL_HEAD: f64 = 1e-2;
+/// Points of [`head_rule`].
+const HEAD_POINTS: usize = 5;
 
-/// Gauss-Legendre rule on `[0, 1]` of the isothermal head (3 points: exact to degree 5; over a
-/// relative width of at most 1e-3 the error is below 1e-15 of the head's integral).
+/// Gauss-Legendre rule on `[0, 1]` of the isothermal head (5 points: exact to degree 9; over a
+/// relative width of at most 1e-2 the error is of order `(10⁻²)¹⁰` of the head's integral).
 fn head_rule() -> &'static [(f64, f64)] {
     use std::sync::OnceLock;
     static RULE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
     RULE.get_or_init(|| {
-        let grid = crate::numerics::quadrature::GaussLegendre::new(3).grid(&[0.0, 1.0]);
+        let grid = crate::numerics::quadrature::GaussLegendre::new(HEAD_POINTS).grid(&[0.0, 1.0]);
         grid.points.into_iter().zip(grid.weights).collect()
     })
 }
@@ -242,7 +247,7 @@ fn head_rule() -> &'static [(f64, f64)] {
 /// The Gauss points and weights of the isothermal head `[q_L, q_s]` for every node `s` the
 /// head may end at (those with `(q − q_L)/q_L ≤` [`ISOTHERMAL_HEAD`], and the first above):
 /// `(ln x, x³ C(x) w (q_s − q_L))`, so that a point evaluates no spectrum and no logarithm.
-fn isothermal_heads(grid: &ScaleGrid, psd: &dyn IsotropicPsd) -> Vec<[(f64, f64); 3]> {
+fn isothermal_heads(grid: &ScaleGrid, psd: &dyn IsotropicPsd) -> Vec<[(f64, f64); HEAD_POINTS]> {
     let (q, cutoff) = (grid.wavevectors(), grid.cutoff());
     let last = q
         .iter()
@@ -271,7 +276,7 @@ enum Spectrum {
         tables: AngularTables,
         /// The isothermal head's rule for each node it may end at: `(ln x_j, x_j³ C(x_j)
         /// w_j (q_s − q_L))` of [`head_rule`] on `[q_L, q_s]` ([`isothermal_heads`]).
-        heads: Vec<[(f64, f64); 3]>,
+        heads: Vec<[(f64, f64); HEAD_POINTS]>,
     },
     /// `C(q, φ)` and the sliding direction θ (rad from the surface's x axis), with the
     /// spectral weights of every node precomputed.
@@ -769,7 +774,7 @@ impl PerssonModel {
         &self,
         c: &Conditions,
         tables: &AngularTables,
-        heads: &[[(f64, f64); 3]],
+        heads: &[[(f64, f64); HEAD_POINTS]],
         shift: TemperatureShift,
         (s0, s2): (f64, f64),
         scratch: &mut Scratch,
@@ -846,7 +851,7 @@ impl PerssonModel {
         &self,
         c: &Conditions,
         tables: &AngularTables,
-        heads: &[[(f64, f64); 3]],
+        heads: &[[(f64, f64); HEAD_POINTS]],
         shift: TemperatureShift,
         correction: (f64, f64),
         scratch: &mut Scratch,
