@@ -790,13 +790,14 @@ impl PerssonModel {
         let (_, squared) = tables.at_ln_omega(ln_q[0] + offset, model)?;
         let gamma = q3c[0] * squared * g_factor * grid.cutoff();
         let start = self.first_node_above(ISOTHERMAL_HEAD.min(ISOTHERMAL_HEAD / gamma));
-        // the head [q_L, q_start], where G ≤ 1e-3 and so P = 1 to rounding: both integrals
-        // by Gauss-Legendre in q (the integrands are smooth on the scale of q_L)
+        // The integrands without their constant factors (`mu_factor`, `g_factor`: applied to
+        // the sums). The head [q_L, q_start], where G ≤ 1e-2 and so P = 1 to 1.5e-12: both
+        // integrals by Gauss-Legendre in q (the integrands are smooth on the scale of q_L).
         let (mut g_head, mut mu_head) = (0.0, 0.0);
         for &(ln_x, q3c_x) in &heads[start] {
             let (l, squared) = tables.at_ln_omega(ln_x + offset, model)?;
-            g_head += q3c_x * squared * g_factor;
-            mu_head += q3c_x * l * mu_factor;
+            g_head += q3c_x * squared;
+            mu_head += q3c_x * l;
         }
         // from three nodes below `start`, for the backward rule's window
         let window = start.saturating_sub(3);
@@ -813,14 +814,16 @@ impl PerssonModel {
             } else {
                 tables.at_ln_omega(ln_q + offset, model)?
             };
-            *loss = q3c * l * mu_factor;
-            *integrand = q3c * squared * g_factor;
+            *loss = q3c * l;
+            *integrand = q3c * squared;
         }
         grid.cumulative_from(integrand, start, g_head, g);
-        // 1/(2√G) into `integrand` (a pass of its own, so that it vectorises), then the μ
-        // integrand (S P A_loss) into `integrand` (P = 1 on the window below `start`)
+        // 1/(2√G) = (1/(2√g_factor))/√g into `integrand` (a pass of its own, so that it
+        // vectorises), then the μ integrand (S P A_loss) into `integrand` (P = 1 on the window
+        // below `start`)
+        let half_inverse_root = 0.5 / g_factor.sqrt();
         for (x, &g) in integrand[start..].iter_mut().zip(&g[start..]) {
-            *x = 0.5 / g.sqrt(); // G > 0
+            *x = half_inverse_root / g.sqrt(); // G > 0
         }
         // erf(1/(2√G)) by the tabulated erf (3e-12 absolute; numerics::special)
         let erf = ErfTable::get();
@@ -835,7 +838,7 @@ impl PerssonModel {
         {
             *x = (s0 + s2) * loss;
         }
-        let mu = (s0 + s2) * mu_head + grid.integral_from(integrand, start);
+        let mu = mu_factor * ((s0 + s2) * mu_head + grid.integral_from(integrand, start));
         Ok(Outcome {
             mu_visc: mu,
             area_ratio,
