@@ -459,7 +459,24 @@ impl UniformHermitePair {
     /// cubic of the end cell, extended).
     #[inline(always)]
     pub fn eval_inside(&self, t: f64) -> (f64, f64) {
-        let u = (t - self.x0) * self.inv_h;
+        self.eval_at_position(self.position(t))
+    }
+
+    /// The position of `t` in cell units, `(t − x₀)/h`: a loop over `t_i + c` can keep the
+    /// `position(t_i)` and add `c/h` ([`Self::eval_at_position`]).
+    #[inline(always)]
+    pub fn position(&self, t: f64) -> f64 {
+        (t - self.x0) * self.inv_h
+    }
+
+    /// `1/h`.
+    pub fn inverse_spacing(&self) -> f64 {
+        self.inv_h
+    }
+
+    /// [`Self::eval_inside`] at the position `u` (cell units, [`Self::position`]).
+    #[inline(always)]
+    pub fn eval_at_position(&self, u: f64) -> (f64, f64) {
         let k = cell_index(u, self.cells.len() - 1);
         let s = u - k as f64;
         let c = &self.cells[k];

@@ -274,9 +274,8 @@ enum Spectrum {
     Isotropic {
         psd: Arc<dyn IsotropicPsd>,
         tables: AngularTables,
-        /// The isothermal head's rule for each node it may end at: `(ln x_j, x_j³ C(x_j)
-        /// w_j (q_s − q_L))` of [`head_rule`] on `[q_L, q_s]` ([`isothermal_heads`]).
-        heads: Vec<[(f64, f64); HEAD_POINTS]>,
+        /// The isothermal path's grid data.
+        isothermal: IsothermalGrid,
     },
     /// `C(q, φ)` and the sliding direction θ (rad from the surface's x axis), with the
     /// spectral weights of every node precomputed.
@@ -285,6 +284,17 @@ enum Spectrum {
         direction: f64,
         integrals: DirectionalIntegrals,
     },
+}
+
+/// What the isothermal path precomputes on the grid.
+#[derive(Debug, Clone)]
+struct IsothermalGrid {
+    /// The head's rule for each node it may end at: `(ln x_j, x_j³ C(x_j) w_j (q_s − q_L))`
+    /// of [`head_rule`] on `[q_L, q_s]` ([`isothermal_heads`]).
+    heads: Vec<[(f64, f64); HEAD_POINTS]>,
+    /// The angular tables' positions of the nodes' `ln q` ([`AngularTables::position`]): a
+    /// point adds its `ln(v a_T)` in cell units.
+    positions: Vec<f64>,
 }
 
 /// The Persson model prepared for one compound and one surface.
@@ -531,8 +541,17 @@ impl PerssonModel {
         let prepared = Prepared::new(&compound, psd.as_ref(), &options, &psd.breakpoints())?;
         let tables = AngularTables::new(compound.modulus_model(), options.tables)?;
         let q3c = q3c(&prepared.grid, Some(psd.as_ref()));
-        let heads = isothermal_heads(&prepared.grid, psd.as_ref());
-        let spectrum = Spectrum::Isotropic { psd, tables, heads };
+        let isothermal = IsothermalGrid {
+            heads: isothermal_heads(&prepared.grid, psd.as_ref()),
+            positions: (prepared.grid.ln_wavevectors().iter())
+                .map(|&ln_q| tables.position(ln_q))
+                .collect(),
+        };
+        let spectrum = Spectrum::Isotropic {
+            psd,
+            tables,
+            isothermal,
+        };
         Ok(prepared.into_model(compound, options, q3c, spectrum))
     }
 
@@ -774,7 +793,7 @@ impl PerssonModel {
         &self,
         c: &Conditions,
         tables: &AngularTables,
-        heads: &[[(f64, f64); HEAD_POINTS]],
+        isothermal: &IsothermalGrid,
         shift: TemperatureShift,
         (s0, s2): (f64, f64),
         scratch: &mut Scratch,
@@ -794,7 +813,7 @@ impl PerssonModel {
         // the sums). The head [q_L, q_start], where G ≤ 1e-2 and so P = 1 to 1.5e-12: both
         // integrals by Gauss-Legendre in q (the integrands are smooth on the scale of q_L).
         let (mut g_head, mut mu_head) = (0.0, 0.0);
-        for &(ln_x, q3c_x) in &heads[start] {
+        for &(ln_x, q3c_x) in &isothermal.heads[start] {
             let (l, squared) = tables.at_ln_omega(ln_x + offset, model)?;
             g_head += q3c_x * squared;
             mu_head += q3c_x * l;
@@ -804,13 +823,16 @@ impl PerssonModel {
         let [loss, integrand, g] = scratch.buffers(n);
         // ln ω rises with i: one range check for the whole pass
         let inside = tables.covers(ln_q[window] + offset, ln_q[n - 1] + offset);
+        // the table positions: the nodes' precomputed ones plus the offset in cell units
+        let moved = offset * tables.cells_per_unit();
         let nodes = loss[window..]
             .iter_mut()
             .zip(&mut integrand[window..])
-            .zip(ln_q[window..].iter().zip(&q3c[window..]));
-        for ((loss, integrand), (&ln_q, &q3c)) in nodes {
+            .zip(ln_q[window..].iter().zip(&q3c[window..]))
+            .zip(&isothermal.positions[window..]);
+        for (((loss, integrand), (&ln_q, &q3c)), &position) in nodes {
             let (l, squared) = if inside {
-                tables.inside(ln_q + offset)
+                tables.inside_at(position + moved)
             } else {
                 tables.at_ln_omega(ln_q + offset, model)?
             };
@@ -854,12 +876,12 @@ impl PerssonModel {
         &self,
         c: &Conditions,
         tables: &AngularTables,
-        heads: &[[(f64, f64); HEAD_POINTS]],
+        isothermal: &IsothermalGrid,
         shift: TemperatureShift,
         correction: (f64, f64),
         scratch: &mut Scratch,
     ) -> Result<Outcome, FrictionError> {
-        self.isothermal(c, tables, heads, shift, correction, scratch)
+        self.isothermal(c, tables, isothermal, shift, correction, scratch)
     }
 
     /// The march up the grid; see the module documentation. `background` is the compound's
@@ -1116,19 +1138,24 @@ impl PerssonModel {
     ) -> Result<FrictionResult, FrictionError> {
         let quadratic = self.options.correction.quadratic_coefficients();
         let outcome = match (&self.spectrum, quadratic) {
-            (Spectrum::Isotropic { tables, heads, .. }, Some(s))
-                if self.options.flash.is_none() =>
-            {
+            (
+                Spectrum::Isotropic {
+                    tables, isothermal, ..
+                },
+                Some(s),
+            ) if self.options.flash.is_none() => {
                 #[cfg(target_arch = "x86_64")]
                 if std::arch::is_x86_feature_detected!("avx2") {
                     // SAFETY: the processor has AVX2 (checked on the line above), the only
                     // requirement of a `target_feature` function.
-                    unsafe { self.isothermal_avx2(conditions, tables, heads, shift, s, scratch)? }
+                    unsafe {
+                        self.isothermal_avx2(conditions, tables, isothermal, shift, s, scratch)?
+                    }
                 } else {
-                    self.isothermal(conditions, tables, heads, shift, s, scratch)?
+                    self.isothermal(conditions, tables, isothermal, shift, s, scratch)?
                 }
                 #[cfg(not(target_arch = "x86_64"))]
-                self.isothermal(conditions, tables, heads, shift, s, scratch)?
+                self.isothermal(conditions, tables, isothermal, shift, s, scratch)?
             }
             _ => self.fast_march(conditions, shift, scratch, None)?,
         };
@@ -1151,7 +1178,10 @@ mod tests {
         let compound = crate::material::builtin::compound("sbr_tread").unwrap();
         let road = crate::surface::builtin::surface("asphalt_sharp").unwrap();
         let m = PerssonModel::new(compound, Arc::new(road.psd), PerssonOptions::default()).unwrap();
-        let Spectrum::Isotropic { tables, heads, .. } = &m.spectrum else {
+        let Spectrum::Isotropic {
+            tables, isothermal, ..
+        } = &m.spectrum
+        else {
             unreachable!()
         };
         let s = m.options.correction.quadratic_coefficients().unwrap();
@@ -1160,11 +1190,11 @@ mod tests {
             let c = Conditions::new(v, 293.15, 3e5);
             let shift = m.compound.shift_at(c.temperature).unwrap();
             let a = m
-                .isothermal(&c, tables, heads, shift, s, &mut scratch)
+                .isothermal(&c, tables, isothermal, shift, s, &mut scratch)
                 .unwrap();
             // SAFETY: AVX2 checked above
-            let b =
-                unsafe { m.isothermal_avx2(&c, tables, heads, shift, s, &mut scratch) }.unwrap();
+            let b = unsafe { m.isothermal_avx2(&c, tables, isothermal, shift, s, &mut scratch) }
+                .unwrap();
             assert_eq!(a.mu_visc.to_bits(), b.mu_visc.to_bits(), "v = {v}");
             assert_eq!(a.area_ratio.to_bits(), b.area_ratio.to_bits(), "v = {v}");
         }

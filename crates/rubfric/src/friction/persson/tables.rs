@@ -110,6 +110,23 @@ impl AngularTables {
         self.integrals.eval_inside(ln_omega)
     }
 
+    /// The table position of `ln ω` (cell units), for [`Self::inside_at`]; the position of
+    /// `ln ω + d` is `position(ln ω) + d ·` [`Self::cells_per_unit`].
+    pub fn position(&self, ln_omega: f64) -> f64 {
+        self.integrals.position(ln_omega)
+    }
+
+    /// Table cells per unit of `ln ω`.
+    pub fn cells_per_unit(&self) -> f64 {
+        self.integrals.inverse_spacing()
+    }
+
+    /// [`Self::inside`] at a table position ([`Self::position`]).
+    #[inline(always)]
+    pub fn inside_at(&self, position: f64) -> (f64, f64) {
+        self.integrals.eval_at_position(position)
+    }
+
     /// The rare evaluation outside the table, kept out of the hot loops.
     #[cold]
     #[inline(never)]
