@@ -397,6 +397,21 @@ mod tests {
     use crate::friction::persson::flash::SEPARABLE_ACCURACY;
     use crate::friction::persson::grid::GridOptions;
 
+    /// The grid of these tests: three segments over five decades.
+    fn grid() -> ScaleGrid {
+        ScaleGrid::new(1e3, 1e8, &[3e4, 1e6], GridOptions::default())
+    }
+
+    /// Rubber's diffusivity, dwell factor 1, lateral loss on, at speed `v`.
+    fn setting(v: f64) -> FlashSetting {
+        FlashSetting {
+            velocity: v,
+            diffusivity: 1.3e-7,
+            dwell_factor: 1.0,
+            lateral_loss: true,
+        }
+    }
+
     /// A smooth heat profile, growing like the sources of a self-affine surface (∝ q^1.4).
     fn heat(q: &[f64]) -> Vec<f64> {
         q.iter()
@@ -406,16 +421,11 @@ mod tests {
 
     #[test]
     fn separable_sum_equals_the_direct_sum() {
-        let grid = ScaleGrid::new(1e3, 1e8, &[3e4, 1e6], GridOptions::default());
+        let grid = grid();
         let plan = FlashPlan::new(&grid);
         let h = heat(grid.wavevectors());
         for v in [1e-8, 1e-4, 1e-2, 1.0, 100.0] {
-            let setting = FlashSetting {
-                velocity: v,
-                diffusivity: 1.3e-7,
-                dwell_factor: 1.0,
-                lateral_loss: true,
-            };
+            let setting = setting(v);
             // from the first node, and from a later one with no heat below it
             for start in [0, 40] {
                 let mut h = h.clone();
@@ -446,16 +456,11 @@ mod tests {
         // every node at T₀ with the heat sources `heat`: the rise (E_i + σ_i H_i)/π by the
         // definition (one kernel per node) never exceeds the bound, and the bound is close
         // where it matters (measured: 2.9x the rise at the last node, 2.1x at 100 m/s)
-        let grid = ScaleGrid::new(1e3, 1e8, &[3e4, 1e6], GridOptions::default());
+        let grid = grid();
         let plan = FlashPlan::new(&grid);
         let h = heat(grid.wavevectors());
         for v in [1e-8, 1e-4, 1e-2, 1.0, 100.0] {
-            let setting = FlashSetting {
-                velocity: v,
-                diffusivity: 1.3e-7,
-                dwell_factor: 1.0,
-                lateral_loss: true,
-            };
+            let setting = setting(v);
             let fast = HeatSum::new(&grid, Some(&plan), setting, 0);
             let mut bound = fast.rise_bound().expect("separable");
             let mut slow = HeatSum::new(&grid, None, setting, 0);
@@ -473,13 +478,9 @@ mod tests {
             assert!(ratio < 4.0, "v = {v}: bound {ratio} times the rise");
         }
         // the direct sum has no bound
-        let setting = FlashSetting {
-            velocity: 1.0,
-            diffusivity: 1.3e-7,
-            dwell_factor: 1.0,
-            lateral_loss: true,
-        };
-        assert!(HeatSum::new(&grid, None, setting, 0).rise_bound().is_none());
+        assert!(HeatSum::new(&grid, None, setting(1.0), 0)
+            .rise_bound()
+            .is_none());
     }
 
     #[test]

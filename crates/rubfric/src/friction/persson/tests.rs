@@ -203,14 +203,22 @@ fn full_contact_limit_matches_an_independent_quadrature() {
     );
 }
 
-#[test]
-fn flash_heating_raises_temperature_with_q_and_lowers_friction_at_high_speed() {
+/// The tabulated compound on the road with flash heating and without.
+fn hot_and_cold() -> (PerssonModel, PerssonModel) {
     let flash = PerssonOptions {
         flash: Some(FlashOptions::default()),
         ..Default::default()
     };
     let hot = model(tabulated_compound(), road(), flash);
-    let cold = model(tabulated_compound(), road(), PerssonOptions::default());
+    (
+        hot,
+        model(tabulated_compound(), road(), PerssonOptions::default()),
+    )
+}
+
+#[test]
+fn flash_heating_raises_temperature_with_q_and_lowers_friction_at_high_speed() {
+    let (hot, cold) = hot_and_cold();
     let c = Conditions::new(3.0, T_REF, 3e5);
     let (result, profile) = hot.profile(&c).unwrap();
     assert!(
@@ -309,12 +317,7 @@ fn scales_whose_rise_is_below_the_tolerance_stay_at_the_background_temperature()
     // at 1 µm/s the flash rise is ~1e-9 K (reference path), far below the 1e-5 K tolerance:
     // the fast march proves it scale by scale (flash_march::RiseBound) and keeps T₀, so the
     // result is the isothermal march's to the last bit (the general march over every scale)
-    let flash = PerssonOptions {
-        flash: Some(FlashOptions::default()),
-        ..Default::default()
-    };
-    let hot = model(tabulated_compound(), road(), flash);
-    let cold = model(tabulated_compound(), road(), PerssonOptions::default());
+    let (hot, cold) = hot_and_cold();
     let c = Conditions::new(1e-6, T_REF, 3e5);
     let (a, b) = (hot.profile(&c).unwrap().0, cold.profile(&c).unwrap().0);
     assert_eq!((a.mu, a.area_ratio), (b.mu, b.area_ratio));
