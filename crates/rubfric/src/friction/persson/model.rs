@@ -999,25 +999,24 @@ impl PerssonModel {
             let heat_per_loss = heat_factor * q3c[i] * q[i];
             let trial = match heat_sum.as_mut() {
                 Some((tolerance, sum)) => {
+                    // T₀ while the bound admits the scale's heat at T₀
                     let kept = match at_background.as_mut() {
                         Some(bound) => {
                             let trial = node(background)?;
-                            if bound.admits(i, heat_per_loss * trial.loss, *tolerance) {
-                                sum.pass(i, heat);
-                                Some(trial)
-                            } else {
-                                // solved from here on (this evaluation at T₀ is discarded)
-                                at_background = None;
-                                None
-                            }
+                            bound
+                                .admits(i, heat_per_loss * trial.loss, *tolerance)
+                                .then_some(trial)
                         }
                         None => None,
                     };
                     if let Some(trial) = kept {
+                        sum.pass(i, heat);
                         trial
                     } else {
-                        // heat from the coarser scales (fixed), the kernel weight of this scale's own
-                        // heat, and a guess of that heat extrapolated from the last two scales
+                        // solved from here on (an evaluation at T₀ is discarded); the heat
+                        // from the coarser scales (fixed), the kernel weight of this scale's
+                        // own heat, and a guess of that heat extrapolated from the last two
+                        at_background = None;
                         let (earlier, own) = sum.at_node(i, heat);
                         let predicted = match i - start {
                             0 => 0.0,
