@@ -194,6 +194,15 @@ impl<'a> HeatSum<'a> {
         }
     }
 
+    /// [`Self::pass`] for every node of `nodes`, in order (one loop over the moments).
+    pub fn pass_all(&mut self, nodes: std::ops::Range<usize>, heat: &[f64]) {
+        if let HeatSum::Separable(sum) = self {
+            for i in nodes {
+                sum.advance(i, heat);
+            }
+        }
+    }
+
     /// The bound on the rise of the scales at `T₀`, for the separable sum (the fast path;
     /// with the lateral loss, the case the bound is derived for).
     pub fn rise_bound(&self) -> Option<RiseBound<'a>> {
@@ -204,6 +213,7 @@ impl<'a> HeatSum<'a> {
                 q: sum.q,
                 b: sum.b,
                 dwell_times_q: sum.dwell_times_q,
+                inverse_dwell_times_q: 1.0 / sum.dwell_times_q,
                 sources: 0.0,
             }),
         }
@@ -218,6 +228,8 @@ pub struct RiseBound<'a> {
     /// `β_i² = b q_i`, `t_i q_i = f π/v`, as in [`SeparableSum`].
     b: f64,
     dwell_times_q: f64,
+    /// `1/(t_i q_i)`.
+    inverse_dwell_times_q: f64,
     /// `Σ_{k≤i} ŵ_k |H_k|`.
     sources: f64,
 }
@@ -233,10 +245,14 @@ impl RiseBound<'_> {
         self.dwell_times_q / q * kernel * self.sources
     }
 
-    /// [`Self::add`], and whether the bound is within `tolerance`.
+    /// [`Self::add`], and whether the bound is within `tolerance`, without its divisions:
+    /// `(t_i q_i/q_i) min(2/(2 + β²), 1/β²) Σ ≤ tol` ⟺ `Σ ≤ tol (q_i/(t_i q_i)) max(1 + β²/2, β²)`.
     #[inline]
     pub fn admits(&mut self, i: usize, heat: f64, tolerance: f64) -> bool {
-        self.add(i, heat) <= tolerance
+        self.sources += self.max_weight[i] * heat.abs();
+        let (q, beta_squared) = (self.q[i], self.b * self.q[i]);
+        let inverse_kernel = (1.0 + 0.5 * beta_squared).max(beta_squared);
+        self.sources <= tolerance * self.inverse_dwell_times_q * q * inverse_kernel
     }
 }
 
@@ -463,6 +479,8 @@ mod tests {
             let setting = setting(v);
             let fast = HeatSum::new(&grid, Some(&plan), setting, 0);
             let mut bound = fast.rise_bound().expect("separable");
+            // `admits` compares without dividing: the same test as `add(..) <= tolerance`
+            let (mut above, mut below) = (fast.rise_bound().unwrap(), fast.rise_bound().unwrap());
             let mut slow = HeatSum::new(&grid, None, setting, 0);
             let mut ratio = 0.0;
             for i in 0..grid.len() {
@@ -472,6 +490,11 @@ mod tests {
                 assert!(
                     rise <= b,
                     "v = {v}, node {i}: rise {rise} above the bound {b}"
+                );
+                assert!(
+                    above.admits(i, h[i], b * (1.0 + 1e-12))
+                        && !below.admits(i, h[i], b * (1.0 - 1e-12)),
+                    "v = {v}, node {i}: admits disagrees with the bound {b}"
                 );
                 ratio = b / rise;
             }

@@ -41,7 +41,7 @@
 
 use super::anisotropic::{AngularRule, DirectionalIntegrals};
 
-use super::flash_march::{FlashPlan, FlashSetting, HeatSum, TemperatureSolver};
+use super::flash_march::{FlashPlan, FlashSetting, HeatSum, RiseBound, TemperatureSolver};
 use super::grid::{GridOptions, ScaleGrid};
 use super::tables::{AngularTables, TableOptions};
 use crate::contact::persson::{
@@ -343,10 +343,24 @@ struct Trial {
 /// Which sums the march uses.
 #[derive(Debug, Clone, Copy)]
 enum Path<'a> {
-    /// Skipped near-cut-off nodes and, with a plan, the separable heat sums.
-    Fast(Option<&'a FlashPlan>),
+    /// Skipped near-cut-off nodes; with a plan, the separable heat sums; with `background`,
+    /// the scales that stay at `T₀` in one loop ([`PerssonModel::background_scales`]).
+    Fast {
+        plan: Option<&'a FlashPlan>,
+        background: Option<BackgroundScales<'a>>,
+    },
     /// Every node and the heat sums by definition.
     Reference,
+}
+
+/// What [`PerssonModel::background_scales`] needs besides the march's own data: the
+/// isotropic spectrum's angular tables and a correction of the form `S = s₀ + s₂ P²` (no
+/// recursion in `P`).
+#[derive(Debug, Clone, Copy)]
+struct BackgroundScales<'a> {
+    tables: &'a AngularTables,
+    /// `(s₀, s₂)`.
+    correction: (f64, f64),
 }
 
 /// Work buffers of one evaluation, reused along a velocity sweep.
@@ -769,14 +783,27 @@ impl PerssonModel {
         profile: Option<&mut ScaleProfile>,
     ) -> Result<Outcome, FrictionError> {
         let model = self.compound.modulus_model();
-        let (grid, q3c, path) = (&self.grid, &self.q3c, Path::Fast(self.flash_plan.as_ref()));
+        let (grid, q3c, plan) = (&self.grid, &self.q3c, self.flash_plan.as_ref());
         match &self.spectrum {
             Spectrum::Isotropic { tables, .. } => {
                 let angular = |_, ln_omega| tables.at_ln_omega(ln_omega, model);
+                let kept = self
+                    .options
+                    .correction
+                    .quadratic_coefficients()
+                    .map(|correction| BackgroundScales { tables, correction });
+                let path = Path::Fast {
+                    plan,
+                    background: kept,
+                };
                 self.march(c, grid, q3c, angular, background, path, scratch, profile)
             }
             Spectrum::Anisotropic { integrals, .. } => {
                 let angular = |i, ln_omega| Ok(integrals.at(i, ln_omega, model));
+                let path = Path::Fast {
+                    plan,
+                    background: None,
+                };
                 self.march(c, grid, q3c, angular, background, path, scratch, profile)
             }
         }
@@ -884,6 +911,71 @@ impl PerssonModel {
         self.isothermal(c, tables, isothermal, shift, correction, scratch)
     }
 
+    /// The scales at the start of the flash march that [`RiseBound`] keeps at `T₀`
+    /// ([`Self::march`] with `kept`), in one loop: the arithmetic of the march's node at the
+    /// background shift, operation for operation (so the same results to the last bit, test
+    /// `background_scales_equal_the_march_node_by_node`), without the march's per-node
+    /// dispatch (the trial closure, the solver's branch, the heat sum's kind) and with one range
+    /// check of the angular tables for the whole grid. Fills `g_integrand`, `mu_integrand` and
+    /// `heat` from `start` up to the first scale the bound does not admit, passes them to
+    /// `sum` if there is one (a march that keeps every scale needs no moments), and returns that scale (`n` if every scale is kept) with `G` and `P` of the scale
+    /// before it.
+    #[allow(clippy::too_many_arguments)]
+    fn background_scales(
+        &self,
+        c: &Conditions,
+        (grid, q3c): (&ScaleGrid, &[f64]),
+        kept: BackgroundScales<'_>,
+        shift: TemperatureShift,
+        start: usize,
+        (bound, tolerance): (&mut RiseBound<'_>, f64),
+        sum: &mut HeatSum<'_>,
+        heat_factor: f64,
+        [g_integrand, mu_integrand, heat]: [&mut [f64]; 3],
+    ) -> Result<(usize, f64, f64), FrictionError> {
+        let (n, q, ln_q) = (grid.len(), grid.wavevectors(), grid.ln_wavevectors());
+        let inv_stress = self.compound.plane_strain_factor() / c.pressure;
+        let g_factor = inv_stress * inv_stress / 8.0;
+        let ln_v = c.velocity.ln();
+        let (s0, s2) = kept.correction;
+        let b = shift.vertical;
+        let (tables, model, erf) = (kept.tables, self.compound.modulus_model(), ErfTable::get());
+        // ln ω rises with q: one range check
+        let inside = tables.covers(
+            ln_q[start] + ln_v + shift.ln_a,
+            ln_q[n - 1] + ln_v + shift.ln_a,
+        );
+        let (mut g_previous, mut p_previous) = (0.0, 1.0);
+        for i in start..n {
+            let ln_omega = ln_q[i] + ln_v + shift.ln_a;
+            let (loss, squared) = if inside {
+                tables.inside(ln_omega)
+            } else {
+                tables.at_ln_omega(ln_omega, model)?
+            };
+            let g_integrand_i = q3c[i] * g_factor * b * b * squared;
+            let g = if i == start {
+                (q[i] - grid.cutoff()) * g_integrand_i
+            } else {
+                let (before, w) = grid.march_step_split(g_integrand, i);
+                (g_previous + before) + w * g_integrand_i
+            };
+            let p = erf.erf_positive(0.5 / g.sqrt()); // G > 0
+            let loss = (s0 + s2 * p * p) * b * loss;
+            let heat_i = heat_factor * q3c[i] * q[i] * loss;
+            if !bound.admits(i, heat_i, tolerance) {
+                // the moments of the kept scales' heat, for the march that goes on from here
+                sum.pass_all(start..i, heat);
+                return Ok((i, g_previous, p_previous));
+            }
+            g_integrand[i] = g_integrand_i;
+            mu_integrand[i] = q3c[i] * loss * p * inv_stress / 2.0;
+            heat[i] = heat_i;
+            (g_previous, p_previous) = (g, p);
+        }
+        Ok((n, g_previous, p_previous))
+    }
+
     /// The march up the grid; see the module documentation. `background` is the compound's
     /// shift at `c.temperature`; `path` chooses the fast sums
     /// (skipped near-cut-off nodes, [`super::flash_march`]'s separable heat sums) or the
@@ -913,10 +1005,14 @@ impl PerssonModel {
         let correction = self.options.correction;
         let wang_muser = matches!(correction, Correction::WangMuser);
         let [g_integrand, mu_integrand, heat] = scratch.buffers(n);
+        let (fast, plan, kept) = match path {
+            Path::Fast { plan, background } => (true, plan, background),
+            Path::Reference => (false, None, None),
+        };
         // the first node evaluated, and the G integrand at the background temperature on
         // the backward rule's window below it
-        let start = match (&path, &profile) {
-            (Path::Fast(_), None) => {
+        let start = match (fast, &profile) {
+            (true, None) => {
                 let (_, squared) = angular(0, ln_q[0] + ln_v + background.ln_a)?;
                 let gamma = q3c[0] * background.vertical.powi(2) * squared * g_factor;
                 self.first_active_node(gamma * grid.cutoff())
@@ -943,16 +1039,12 @@ impl PerssonModel {
                 dwell_factor: flash.dwell_factor,
                 lateral_loss: flash.lateral_loss,
             };
-            let plan = match path {
-                Path::Fast(plan) => plan,
-                Path::Reference => None,
-            };
             (flash.tolerance, HeatSum::new(grid, plan, setting, start))
         });
         // the scales below the first whose flash rise may reach the tolerance stay at T₀
         // (flash_march::RiseBound; the fast path's separable sums only)
-        let mut at_background = match (&path, &heat_sum) {
-            (Path::Fast(_), Some((_, sum))) => sum.rise_bound(),
+        let mut at_background = match (fast, &heat_sum) {
+            (true, Some((_, sum))) => sum.rise_bound(),
             _ => None,
         };
         let mut solver = TemperatureSolver::default();
@@ -961,7 +1053,27 @@ impl PerssonModel {
             Some(th) => c.velocity * plane_strain / (th.density * th.heat_capacity),
             None => 0.0,
         };
-        for i in start..n {
+        // the scales kept at T₀ in one loop where the spectrum and the correction allow it
+        let mut first = start;
+        if let (Some(kept), None, Some(bound), Some((tolerance, sum))) =
+            (kept, &profile, at_background.as_mut(), heat_sum.as_mut())
+        {
+            let buffers = [&mut *g_integrand, &mut *mu_integrand, &mut *heat];
+            let (end, g, p) = self.background_scales(
+                c,
+                (grid, q3c),
+                kept,
+                background,
+                start,
+                (bound, *tolerance),
+                sum,
+                heat_factor,
+                buffers,
+            )?;
+            (first, g_previous, p_previous) = (end, g, p);
+            at_background = None;
+        }
+        for i in first..n {
             // G before this node's own sample: G_i = base + w_i g_i
             let (base, own_weight) = if i == start {
                 (0.0, q[i] - grid.cutoff())
@@ -1196,6 +1308,59 @@ mod tests {
                 .unwrap();
             assert_eq!(a.mu_visc.to_bits(), b.mu_visc.to_bits(), "v = {v}");
             assert_eq!(a.area_ratio.to_bits(), b.area_ratio.to_bits(), "v = {v}");
+        }
+    }
+
+    #[test]
+    fn background_scales_equal_the_march_node_by_node() {
+        // the fast flash march with its kept scales in one loop (background_scales) and the
+        // same march keeping them node by node: the same arithmetic, so the same bits, where
+        // every scale is kept (1 µm/s), some (1 mm/s, 1 m/s) or none (100 m/s)
+        let compound = crate::material::builtin::compound("sbr_tread").unwrap();
+        let road = crate::surface::builtin::surface("asphalt_sharp").unwrap();
+        for correction in [Correction::None, Correction::Linear { gamma: 0.5 }] {
+            let options = PerssonOptions {
+                flash: Some(FlashOptions::default()),
+                correction,
+                ..Default::default()
+            };
+            let m = PerssonModel::new(compound.clone(), Arc::new(road.psd), options).unwrap();
+            let Spectrum::Isotropic { tables, .. } = &m.spectrum else {
+                unreachable!()
+            };
+            let model = m.compound.modulus_model();
+            let angular = |_, ln_omega| tables.at_ln_omega(ln_omega, model);
+            let node_by_node = Path::Fast {
+                plan: m.flash_plan.as_ref(),
+                background: None,
+            };
+            let mut scratch = Scratch::default();
+            for v in [1e-6, 1e-3, 1.0, 100.0] {
+                let c = Conditions::new(v, 293.15, 3e5);
+                let shift = m.compound.shift_at(c.temperature).unwrap();
+                let a = m.fast_march(&c, shift, &mut scratch, None).unwrap();
+                let b = m
+                    .march(
+                        &c,
+                        &m.grid,
+                        &m.q3c,
+                        angular,
+                        shift,
+                        node_by_node,
+                        &mut scratch,
+                        None,
+                    )
+                    .unwrap();
+                let bits = |o: &Outcome| {
+                    [o.mu_visc, o.area_ratio, o.surface_temperature].map(f64::to_bits)
+                };
+                assert_eq!(bits(&a), bits(&b), "{correction:?}, v = {v}");
+                if v == 1e-6 {
+                    assert_eq!(a.surface_temperature, c.temperature);
+                } else {
+                    assert!(a.surface_temperature > c.temperature, "v = {v}");
+                }
+            }
         }
     }
 }
