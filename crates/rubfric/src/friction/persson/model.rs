@@ -267,6 +267,9 @@ fn isothermal_heads(grid: &ScaleGrid, psd: &dyn IsotropicPsd) -> Vec<[(f64, f64)
         .collect()
 }
 
+/// Nodes per block of [`PerssonModel::background_scales`].
+const BACKGROUND_BLOCK: usize = 32;
+
 /// The roughness spectrum of a prepared model with what its angular integrals need.
 #[derive(Debug, Clone)]
 enum Spectrum {
@@ -946,32 +949,65 @@ impl PerssonModel {
             ln_q[n - 1] + ln_v + shift.ln_a,
         );
         let (mut g_previous, mut p_previous) = (0.0, 1.0);
-        for i in start..n {
-            let ln_omega = ln_q[i] + ln_v + shift.ln_a;
-            let (loss, squared) = if inside {
-                tables.inside(ln_omega)
-            } else {
-                tables.at_ln_omega(ln_omega, model)?
-            };
-            let g_integrand_i = q3c[i] * g_factor * b * b * squared;
-            let g = if i == start {
-                (q[i] - grid.cutoff()) * g_integrand_i
-            } else {
-                let (before, w) = grid.march_step_split(g_integrand, i);
-                (g_previous + before) + w * g_integrand_i
-            };
-            let p = erf.erf_positive(0.5 / g.sqrt()); // G > 0
-            let loss = (s0 + s2 * p * p) * b * loss;
-            let heat_i = heat_factor * q3c[i] * q[i] * loss;
-            if !bound.admits(i, heat_i, tolerance) {
-                // the moments of the kept scales' heat, for the march that goes on from here
-                sum.pass_all(start..i, heat);
-                return Ok((i, g_previous, p_previous));
+        // in blocks of nodes, each in passes without dependences between nodes (except the
+        // running sum of G), so that the table lookups, √ and erf pipeline; the bound stops
+        // the march inside a block (the nodes after it are overwritten by the solve)
+        let mut from = start;
+        while from < n {
+            let to = (from + BACKGROUND_BLOCK).min(n);
+            let nodes = from..to;
+            // the angular integrals: A_loss into `mu_integrand` for now, the G integrand
+            let raw = mu_integrand[nodes.clone()]
+                .iter_mut()
+                .zip(&mut g_integrand[nodes.clone()])
+                .zip(ln_q[nodes.clone()].iter().zip(&q3c[nodes.clone()]));
+            for ((loss, g_integrand), (&ln_q, &q3c)) in raw {
+                let ln_omega = ln_q + ln_v + shift.ln_a;
+                let (l, squared) = if inside {
+                    tables.inside(ln_omega)
+                } else {
+                    tables.at_ln_omega(ln_omega, model)?
+                };
+                *loss = l;
+                *g_integrand = q3c * g_factor * b * b * squared;
             }
-            g_integrand[i] = g_integrand_i;
-            mu_integrand[i] = q3c[i] * loss * p * inv_stress / 2.0;
-            heat[i] = heat_i;
-            (g_previous, p_previous) = (g, p);
+            // G by the march's rule
+            let mut g = [0.0; BACKGROUND_BLOCK];
+            let mut running = g_previous;
+            for (i, g) in nodes.clone().zip(&mut g) {
+                running = if i == start {
+                    (q[i] - grid.cutoff()) * g_integrand[i]
+                } else {
+                    let (before, w) = grid.march_step_split(g_integrand, i);
+                    (running + before) + w * g_integrand[i]
+                };
+                *g = running;
+            }
+            // P, the corrected loss, the heat source and the μ integrand
+            let mut p = [0.0; BACKGROUND_BLOCK];
+            let block = mu_integrand[nodes.clone()]
+                .iter_mut()
+                .zip(&mut heat[nodes.clone()])
+                .zip(q3c[nodes.clone()].iter().zip(&q[nodes.clone()]))
+                .zip(g.iter().zip(&mut p));
+            for (((mu_integrand, heat), (&q3c, &q)), (&g, p)) in block {
+                *p = erf.erf_positive(0.5 / g.sqrt()); // G > 0
+                let loss = (s0 + s2 * *p * *p) * b * *mu_integrand;
+                *heat = heat_factor * q3c * q * loss;
+                *mu_integrand = q3c * loss * *p * inv_stress / 2.0;
+            }
+            for (k, i) in nodes.enumerate() {
+                if !bound.admits(i, heat[i], tolerance) {
+                    // the moments of the kept scales' heat, for the march that goes on
+                    sum.pass_all(start..i, heat);
+                    if k > 0 {
+                        (g_previous, p_previous) = (g[k - 1], p[k - 1]);
+                    }
+                    return Ok((i, g_previous, p_previous));
+                }
+            }
+            (g_previous, p_previous) = (g[to - from - 1], p[to - from - 1]);
+            from = to;
         }
         Ok((n, g_previous, p_previous))
     }
