@@ -307,7 +307,7 @@ impl<'a> SeparableSum<'a> {
         let c = self
             .kernel
             .scaled_coefficients(self.b * self.q[i], ln_beta, scale);
-        let own = plan.own_weight[i] * c.iter().sum::<f64>();
+        let own = plan.own_weight[i] * dot(&c, &[1.0; SEPARABLE_TERMS]);
         let range = plan.first[i]..plan.first[i + 1];
         let corrected: f64 = plan.corrections[range]
             .iter()
