@@ -53,6 +53,7 @@
 //! and reused for every `q` and `v`.
 
 use super::{finite, positive, ContactError};
+use crate::numerics::interpolation::{hermite_cell, horner3};
 use crate::numerics::quadrature::{adaptive, AdaptiveOptions, GaussLegendre};
 use crate::numerics::roots::{brent, DEFAULT_TOLERANCE};
 use crate::surface::IsotropicPsd;
@@ -433,6 +434,88 @@ pub fn area_erf(g: f64) -> f64 {
     } else {
         libm::erf(0.5 / g.sqrt())
     }
+}
+
+/// Cells per octave of `G` in [`AreaTable`] (`2^AREA_BITS`).
+const AREA_BITS: u32 = 7;
+/// `G` below which [`AreaTable`] returns 1: `2⁻⁸`, where `1/(2√G) = 8` and `erfc(8) < 1e-29`,
+/// so `erf(1/(2√G)) = 1` in `f64`.
+const AREA_LOW: f64 = 1.0 / 256.0;
+/// `G` from which [`AreaTable`] evaluates `erf(1/(2√G))` directly: `2⁴⁰ ≈ 1.1·10¹²` (far
+/// beyond any contact the friction models meet: `P ≈ 5·10⁻⁷`).
+const AREA_HIGH: f64 = 1_099_511_627_776.0;
+/// Cells of [`AreaTable`]: 48 octaves.
+const AREA_CELLS: usize = 48 << AREA_BITS;
+
+/// `P(G) = erf(1/(2√G))` ([`area_erf`]) tabulated on the bits of `G`, for the flash march,
+/// where `P` of each scale is on the chain of dependent operations that fixes the scale's
+/// temperature: one table lookup instead of `√`, a division and `erf`.
+///
+/// The cells split every octave `[2ᵉ, 2ᵉ⁺¹)` of `G` into `2⁷` equal parts: the cell is the
+/// exponent and the top 7 mantissa bits of `G`, the position in it the remaining 45 mantissa
+/// bits (both by integer operations on the representation, no logarithm, no float-to-integer
+/// conversion), and in each cell `P` is the cubic Hermite interpolant in that position with
+/// exact slopes `dP/dG = −e^{−1/(4G)}/(2√π G^{3/2})`. Largest error measured against `libm`
+/// over `G` from 2⁻⁸ to 2⁴⁰: 1.6e-11 absolute, 6.4e-11 relative (test
+/// `area_table_matches_erf`); the Hermite bound `h⁴ max|P⁗|/384` scales as `2^{−4·7}`.
+/// Hand-written: a table on the float's bits is this project's own device (no crate offers
+/// one). 196 KB, of which a march touches the ~20 octaves its `G` crosses.
+pub struct AreaTable {
+    /// Power-basis coefficients of each cell's cubic ([`hermite_cell`]).
+    cells: Box<[[f64; 4]]>,
+}
+
+impl AreaTable {
+    /// The table, built on first use.
+    #[inline]
+    pub fn get() -> &'static AreaTable {
+        use std::sync::OnceLock;
+        static TABLE: OnceLock<AreaTable> = OnceLock::new();
+        TABLE.get_or_init(|| {
+            let width =
+                |j: usize| f64::from_bits(AREA_LOW.to_bits() + ((j as u64) << (52 - AREA_BITS)));
+            let node = |g: f64, h: f64| {
+                let x = 0.5 / g.sqrt();
+                let slope = -(-x * x).exp() / (2.0 * PI.sqrt() * g * g.sqrt());
+                (libm::erf(x), slope * h)
+            };
+            let cells = (0..AREA_CELLS)
+                .map(|j| {
+                    let (g0, g1) = (width(j), width(j + 1));
+                    let ((y0, m0), (y1, m1)) = (node(g0, g1 - g0), node(g1, g1 - g0));
+                    hermite_cell(y0, m0, y1, m1)
+                })
+                .collect();
+            AreaTable { cells }
+        })
+    }
+
+    /// `erf(1/(2√G))` for `G > 0` (1 below 2⁻⁸; `erf` itself above 2⁴⁰ and for a `G` that
+    /// is not a positive number, so that NaN stays NaN).
+    #[inline(always)]
+    pub fn area(&self, g: f64) -> f64 {
+        let bits = g.to_bits();
+        if bits < AREA_LOW.to_bits() {
+            // 0 ≤ G < 2⁻⁸ (a negative G has the sign bit set and goes to the last branch)
+            return 1.0;
+        }
+        if bits >= AREA_HIGH.to_bits() {
+            return area_beyond_table(g);
+        }
+        let offset = bits - AREA_LOW.to_bits();
+        let cell = (offset >> (52 - AREA_BITS)) as usize;
+        // the 45 low mantissa bits as the fraction of 1 + s: s in [0, 1), exact
+        let mantissa = (bits << AREA_BITS) & ((1 << 52) - 1);
+        let s = f64::from_bits(1f64.to_bits() | mantissa) - 1.0;
+        horner3(&self.cells[cell], s)
+    }
+}
+
+/// [`AreaTable::area`] outside the table, kept out of the hot loop.
+#[cold]
+#[inline(never)]
+fn area_beyond_table(g: f64) -> f64 {
+    libm::erf(0.5 / g.sqrt())
 }
 
 /// Persson's interpolation formula `[1 + (πG)^{3/2}]^{-1/3}`.
@@ -916,6 +999,33 @@ impl Scales {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn area_table_matches_erf() {
+        // against libm at points spread over every cell (an irrational step in log G),
+        // both ends, and off the table
+        let table = super::AreaTable::get();
+        let (mut worst_abs, mut worst_rel): (f64, f64) = (0.0, 0.0);
+        let mut g = super::AREA_LOW;
+        while g < super::AREA_HIGH {
+            let (a, b) = (table.area(g), super::area_erf(g));
+            worst_abs = worst_abs.max((a - b).abs());
+            worst_rel = worst_rel.max((a / b - 1.0).abs());
+            g *= 1.000_731;
+        }
+        assert!(
+            worst_abs < 2e-11 && worst_rel < 1e-10,
+            "{worst_abs:.1e} absolute, {worst_rel:.1e} relative"
+        );
+        for g in [0.0, 1e-300, 1e-3, 0.0039, 2e12, 1e300, f64::INFINITY] {
+            let (a, b) = (table.area(g), super::area_erf(g));
+            assert!(
+                (a - b).abs() <= 1e-16 * b.max(1e-300) || a == b,
+                "G = {g}: {a} vs {b}"
+            );
+        }
+        assert!(table.area(f64::NAN).is_nan() && table.area(-1.0).is_nan());
+    }
+
     use super::*;
     use crate::numerics::tolerance::{close, rounds_to, ALGEBRA, QUADRATURE};
     use crate::surface::SelfAffinePsd;

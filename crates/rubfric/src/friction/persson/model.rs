@@ -45,7 +45,7 @@ use super::flash_march::{FlashPlan, FlashSetting, HeatSum, RiseBound, Temperatur
 use super::grid::{GridOptions, ScaleGrid};
 use super::tables::{AngularTables, TableOptions};
 use crate::contact::persson::{
-    corrected_step, linear_factor, wang_muser_factor, AngularQuadrature,
+    corrected_step, linear_factor, wang_muser_factor, AngularQuadrature, AreaTable,
 };
 use crate::friction::shear::ShearLaw;
 use crate::friction::{
@@ -942,7 +942,7 @@ impl PerssonModel {
         let ln_v = c.velocity.ln();
         let (s0, s2) = kept.correction;
         let b = shift.vertical;
-        let (tables, model, erf) = (kept.tables, self.compound.modulus_model(), ErfTable::get());
+        let (tables, model, area) = (kept.tables, self.compound.modulus_model(), AreaTable::get());
         // ln ω rises with q: one range check
         let inside = tables.covers(
             ln_q[start] + ln_v + shift.ln_a,
@@ -991,7 +991,7 @@ impl PerssonModel {
                 .zip(q3c[nodes.clone()].iter().zip(&q[nodes.clone()]))
                 .zip(g.iter().zip(&mut p));
             for (((mu_integrand, heat), (&q3c, &q)), (&g, p)) in block {
-                *p = erf.erf_positive(0.5 / g.sqrt()); // G > 0
+                *p = area.area(g);
                 let loss = (s0 + s2 * *p * *p) * b * *mu_integrand;
                 *heat = heat_factor * q3c * q * loss;
                 *mu_integrand = q3c * loss * *p * inv_stress / 2.0;
@@ -1084,7 +1084,7 @@ impl PerssonModel {
             _ => None,
         };
         let mut solver = TemperatureSolver::default();
-        let erf = ErfTable::get();
+        let area = AreaTable::get();
         let heat_factor = match self.thermal {
             Some(th) => c.velocity * plane_strain / (th.density * th.heat_capacity),
             None => 0.0,
@@ -1134,8 +1134,8 @@ impl PerssonModel {
                     (g_previous + correction.factor(p) * full, p)
                 } else {
                     let g = base + step;
-                    // erf(1/(2√G)) by the tabulated erf (3e-12 absolute); G > 0
-                    (g, erf.erf_positive(0.5 / g.sqrt()))
+                    // erf(1/(2√G)) tabulated in G (2e-11 absolute; contact::persson)
+                    (g, area.area(g))
                 };
                 Ok(Trial {
                     g_integrand,
