@@ -194,28 +194,12 @@ impl<'a> HeatSum<'a> {
         }
     }
 
-    /// [`Self::pass`] for every node of `nodes`, in order (one loop over the moments).
-    pub fn pass_all(&mut self, nodes: std::ops::Range<usize>, heat: &[f64]) {
-        if let HeatSum::Separable(sum) = self {
-            for i in nodes {
-                sum.advance(i, heat);
-            }
-        }
-    }
-
     /// The bound on the rise of the scales at `T₀`, for the separable sum (the fast path;
     /// with the lateral loss, the case the bound is derived for).
     pub fn rise_bound(&self) -> Option<RiseBound<'a>> {
         match self {
             HeatSum::Direct { .. } => None,
-            HeatSum::Separable(sum) => Some(RiseBound {
-                max_weight: &sum.plan.max_weight,
-                q: sum.q,
-                b: sum.b,
-                dwell_times_q: sum.dwell_times_q,
-                inverse_dwell_times_q: 1.0 / sum.dwell_times_q,
-                sources: 0.0,
-            }),
+            HeatSum::Separable(sum) => Some(sum.rise_bound()),
         }
     }
 }
@@ -282,7 +266,14 @@ pub struct SeparableSum<'a> {
 }
 
 impl<'a> SeparableSum<'a> {
-    fn new(grid: &'a ScaleGrid, plan: &'a FlashPlan, setting: FlashSetting, start: usize) -> Self {
+    /// The sum over `grid` with its `plan`, for a march from node `start` (see
+    /// [`HeatSum::new`]; the lateral loss is on: the kernel is that of `λ = q`).
+    pub fn new(
+        grid: &'a ScaleGrid,
+        plan: &'a FlashPlan,
+        setting: FlashSetting,
+        start: usize,
+    ) -> Self {
         // β² = q² D t = (D f π/v) q; ln β from the grid's ln q; t_i q_i = f π/v
         let b = setting.diffusivity * setting.dwell_factor * PI / setting.velocity;
         Self {
@@ -298,8 +289,21 @@ impl<'a> SeparableSum<'a> {
         }
     }
 
+    /// The bound on the rise of the scales at `T₀` ([`HeatSum::rise_bound`]).
+    pub fn rise_bound(&self) -> RiseBound<'a> {
+        RiseBound {
+            max_weight: &self.plan.max_weight,
+            q: self.q,
+            b: self.b,
+            dwell_times_q: self.dwell_times_q,
+            inverse_dwell_times_q: 1.0 / self.dwell_times_q,
+            sources: 0.0,
+        }
+    }
+
+    /// [`HeatSum::at_node`].
     #[inline]
-    fn at_node(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
+    pub fn at_node(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
         let plan = self.plan;
         // independent of the heat sources: π t_i c(β_i), σ_i and the contracted corrections
         let scale = PI * self.dwell_times_q / self.q[i];
@@ -315,6 +319,13 @@ impl<'a> SeparableSum<'a> {
             .sum();
         self.advance(i, heat);
         (dot(&c, &self.moments) + corrected, own)
+    }
+
+    /// [`HeatSum::pass`] for every node of `nodes`, in order.
+    pub fn pass_all(&mut self, nodes: std::ops::Range<usize>, heat: &[f64]) {
+        for i in nodes {
+            self.advance(i, heat);
+        }
     }
 
     /// `M(i) = (q_{i−1}/q_i)ⁿ (M(i−1) + W_{i−1} H_{i−1})`.
@@ -372,8 +383,21 @@ impl TemperatureSolver {
         tolerance: f64,
         mut rhs: impl FnMut(f64) -> Result<(f64, S), FrictionError>,
     ) -> Result<(f64, S), FrictionError> {
+        let first = rhs(guess)?;
+        self.solve_from(guess, first, background, tolerance, rhs)
+    }
+
+    /// [`Self::solve`] with the first evaluation `rhs(guess)` done by the caller (the flash
+    /// march evaluates several velocities' first guesses side by side).
+    pub fn solve_from<S>(
+        &mut self,
+        guess: f64,
+        (mut f, mut state): (f64, S),
+        background: f64,
+        tolerance: f64,
+        mut rhs: impl FnMut(f64) -> Result<(f64, S), FrictionError>,
+    ) -> Result<(f64, S), FrictionError> {
         let mut t = guess;
-        let (mut f, mut state) = rhs(t)?;
         self.evaluations += 1;
         for _ in 0..60 {
             if (f - t).abs() <= tolerance {

@@ -29,9 +29,15 @@
 //! from the heat sources at `T₀`, [`super::flash_march::RiseBound`]; at 1 m/s on the built-in
 //! road 31 of 219 scales, below about 0.1 mm/s all of them). [`PerssonModel::profile`] marches
 //! every node (with that bound), the reference path every node and solves each temperature,
-//! and the tests hold the fast paths to them. A velocity
+//! and the tests hold the fast paths to them. On an isotropic spectrum with a local
+//! correction the fast flash march runs in lanes (`flash_lane`, `flash_lanes`): the kept
+//! scales in blocks of passes, the solved ones node by node, and `P(G)` from a table on the
+//! bits of `G` ([`crate::contact::persson::AreaTable`]). A velocity
 //! sweep ([`FrictionModel::evaluate_velocities`]) shifts once per temperature and reuses its
-//! work buffers.
+//! work buffers; with flash heating it marches two velocities side by side, so that the
+//! processor overlaps the two chains of dependent operations through the scales'
+//! temperatures (a point's march is one such chain; each lane's results are those of a
+//! point to the last bit).
 //!
 //! **Anisotropic spectra.** With `C(q, φ)` ([`PerssonModel::anisotropic`]) the angular
 //! integrals carry the spectrum and the sliding direction θ ([`super::anisotropic`]):
@@ -41,7 +47,9 @@
 
 use super::anisotropic::{AngularRule, DirectionalIntegrals};
 
-use super::flash_march::{FlashPlan, FlashSetting, HeatSum, RiseBound, TemperatureSolver};
+use super::flash_march::{
+    FlashPlan, FlashSetting, HeatSum, RiseBound, SeparableSum, TemperatureSolver,
+};
 use super::grid::{GridOptions, ScaleGrid};
 use super::tables::{AngularTables, TableOptions};
 use crate::contact::persson::{
@@ -267,6 +275,19 @@ fn isothermal_heads(grid: &ScaleGrid, psd: &dyn IsotropicPsd) -> Vec<[(f64, f64)
         .collect()
 }
 
+/// The flash march's guess of the heat source `H_i` of node `i`, `marched` nodes after the
+/// march's first (`heat[..i]` holds the earlier ones): `H_{i−1}` times its ratio to `H_{i−2}`
+/// (the sources grow geometrically with `q`), the ratio held to `[0.5, 2]`.
+#[inline]
+fn predicted_heat(heat: &[f64], i: usize, marched: usize) -> f64 {
+    match marched {
+        0 => 0.0,
+        1 => heat[i - 1],
+        _ if heat[i - 2] > 0.0 => heat[i - 1] * (heat[i - 1] / heat[i - 2]).clamp(0.5, 2.0),
+        _ => heat[i - 1],
+    }
+}
+
 /// Nodes per block of [`PerssonModel::background_scales`].
 const BACKGROUND_BLOCK: usize = 32;
 
@@ -332,6 +353,7 @@ struct Outcome {
 }
 
 /// The state of a node of the march at a trial temperature.
+#[derive(Debug, Clone, Copy, Default)]
 struct Trial {
     /// The `G` integrand.
     g_integrand: f64,
@@ -346,24 +368,59 @@ struct Trial {
 /// Which sums the march uses.
 #[derive(Debug, Clone, Copy)]
 enum Path<'a> {
-    /// Skipped near-cut-off nodes; with a plan, the separable heat sums; with `background`,
-    /// the scales that stay at `T₀` in one loop ([`PerssonModel::background_scales`]).
-    Fast {
-        plan: Option<&'a FlashPlan>,
-        background: Option<BackgroundScales<'a>>,
-    },
+    /// Skipped near-cut-off nodes and, with a plan, the separable heat sums.
+    Fast(Option<&'a FlashPlan>),
     /// Every node and the heat sums by definition.
     Reference,
 }
 
-/// What [`PerssonModel::background_scales`] needs besides the march's own data: the
-/// isotropic spectrum's angular tables and a correction of the form `S = s₀ + s₂ P²` (no
-/// recursion in `P`).
+/// What the fast flash march in lanes ([`PerssonModel::flash_lanes`]) needs besides the
+/// march's own data: the isotropic spectrum's angular tables and a correction of the form
+/// `S = s₀ + s₂ P²` (no recursion in `P`).
 #[derive(Debug, Clone, Copy)]
-struct BackgroundScales<'a> {
+struct LaneTables<'a> {
     tables: &'a AngularTables,
     /// `(s₀, s₂)`.
     correction: (f64, f64),
+}
+
+/// One velocity of the fast flash march, from its first solved scale on
+/// ([`PerssonModel::flash_lane`]).
+struct FlashLane<'a> {
+    c: Conditions,
+    /// The first node of the march and the first solved one.
+    start: usize,
+    first: usize,
+    /// `G`, `P` and the temperature of the last node marched.
+    g_previous: f64,
+    p_previous: f64,
+    temperature: f64,
+    sum: SeparableSum<'a>,
+    solver: TemperatureSolver,
+    tolerance: f64,
+    /// `v (1 − ν²)/(ρ c_p)`, `ln v`, `1/((1 − ν²)σ₀)` and `1/(8((1 − ν²)σ₀)²)`.
+    heat_factor: f64,
+    ln_v: f64,
+    inv_stress: f64,
+    g_factor: f64,
+    /// The G integrand, the μ integrand and the heat sources.
+    buffers: [&'a mut [f64]; 3],
+}
+
+/// A lane's node before its temperature is known ([`PerssonModel::lane_node`]).
+#[derive(Debug, Clone, Copy, Default)]
+struct LaneNode {
+    /// `G_i = base + own_weight · g_i`.
+    base: f64,
+    own_weight: f64,
+    /// `ln q_i + ln v`, `q³C g_factor`, `H_i/(S b_T A_loss)`.
+    u: f64,
+    q3c_g: f64,
+    heat_per_loss: f64,
+    /// `E_i`, `σ_i` of the heat sums and the guess of `T_i`.
+    earlier: f64,
+    own: f64,
+    guess: f64,
 }
 
 /// Work buffers of one evaluation, reused along a velocity sweep.
@@ -789,25 +846,35 @@ impl PerssonModel {
         let (grid, q3c, plan) = (&self.grid, &self.q3c, self.flash_plan.as_ref());
         match &self.spectrum {
             Spectrum::Isotropic { tables, .. } => {
+                if let (Some(lanes), None) = (self.lane_tables(), &profile) {
+                    let lane = self.flash_lane(c, background, lanes, scratch)?;
+                    let [outcome] = self.flash_lanes(lanes, [lane])?;
+                    return Ok(outcome);
+                }
                 let angular = |_, ln_omega| tables.at_ln_omega(ln_omega, model);
-                let kept = self
-                    .options
-                    .correction
-                    .quadratic_coefficients()
-                    .map(|correction| BackgroundScales { tables, correction });
-                let path = Path::Fast {
-                    plan,
-                    background: kept,
-                };
-                self.march(c, grid, q3c, angular, background, path, scratch, profile)
+                self.march(
+                    c,
+                    grid,
+                    q3c,
+                    angular,
+                    background,
+                    Path::Fast(plan),
+                    scratch,
+                    profile,
+                )
             }
             Spectrum::Anisotropic { integrals, .. } => {
                 let angular = |i, ln_omega| Ok(integrals.at(i, ln_omega, model));
-                let path = Path::Fast {
-                    plan,
-                    background: None,
-                };
-                self.march(c, grid, q3c, angular, background, path, scratch, profile)
+                self.march(
+                    c,
+                    grid,
+                    q3c,
+                    angular,
+                    background,
+                    Path::Fast(plan),
+                    scratch,
+                    profile,
+                )
             }
         }
     }
@@ -914,25 +981,26 @@ impl PerssonModel {
         self.isothermal(c, tables, isothermal, shift, correction, scratch)
     }
 
-    /// The scales at the start of the flash march that [`RiseBound`] keeps at `T₀`
-    /// ([`Self::march`] with `kept`), in one loop: the arithmetic of the march's node at the
-    /// background shift, operation for operation (so the same results to the last bit, test
-    /// `background_scales_equal_the_march_node_by_node`), without the march's per-node
-    /// dispatch (the trial closure, the solver's branch, the heat sum's kind) and with one range
-    /// check of the angular tables for the whole grid. Fills `g_integrand`, `mu_integrand` and
-    /// `heat` from `start` up to the first scale the bound does not admit, passes them to
-    /// `sum` if there is one (a march that keeps every scale needs no moments), and returns that scale (`n` if every scale is kept) with `G` and `P` of the scale
-    /// before it.
+    /// The scales at the start of the fast flash march ([`Self::flash_lane`]) that
+    /// [`RiseBound`] keeps at `T₀`, in blocks of [`BACKGROUND_BLOCK`] nodes, each in passes
+    /// without dependences between nodes: the arithmetic of [`Self::march`]'s node at the
+    /// background shift, operation for operation (the same bits, test
+    /// `fast_flash_march_equals_the_march_node_by_node`), with one range check of the angular
+    /// tables for the whole grid. Fills `g_integrand`, `mu_integrand` and `heat` from `start`
+    /// up to the first scale the bound does not admit (the nodes after it in its block are
+    /// overwritten by the solve), passes them to `sum` if there is such a scale (a march that
+    /// keeps every scale needs no moments), and returns that scale (`n` if every scale is
+    /// kept) with `G` and `P` of the scale before it.
     #[allow(clippy::too_many_arguments)]
     fn background_scales(
         &self,
         c: &Conditions,
         (grid, q3c): (&ScaleGrid, &[f64]),
-        kept: BackgroundScales<'_>,
+        kept: LaneTables<'_>,
         shift: TemperatureShift,
         start: usize,
         (bound, tolerance): (&mut RiseBound<'_>, f64),
-        sum: &mut HeatSum<'_>,
+        sum: &mut SeparableSum<'_>,
         heat_factor: f64,
         [g_integrand, mu_integrand, heat]: [&mut [f64]; 3],
     ) -> Result<(usize, f64, f64), FrictionError> {
@@ -1012,6 +1080,267 @@ impl PerssonModel {
         Ok((n, g_previous, p_previous))
     }
 
+    /// The first node of a march, and what it needs below that node: the near-cut-off nodes
+    /// of the fast path (`skip`) that [`Self::first_active_node`] leaves out hold no heat and
+    /// no μ integrand (both are read by the heat sums and the backward rule), and the G
+    /// integrand at the background temperature on the backward rule's window below it.
+    fn march_start<A>(
+        &self,
+        c: &Conditions,
+        (grid, q3c): (&ScaleGrid, &[f64]),
+        angular: &A,
+        background: TemperatureShift,
+        skip: bool,
+        [g_integrand, mu_integrand, heat]: [&mut [f64]; 3],
+    ) -> Result<usize, FrictionError>
+    where
+        A: Fn(usize, f64) -> Result<(f64, f64), FrictionError>,
+    {
+        let ln_q = grid.ln_wavevectors();
+        let inv_stress = self.compound.plane_strain_factor() / c.pressure;
+        let g_factor = inv_stress * inv_stress / 8.0;
+        let ln_v = c.velocity.ln();
+        let start = if skip {
+            let (_, squared) = angular(0, ln_q[0] + ln_v + background.ln_a)?;
+            let gamma = q3c[0] * background.vertical.powi(2) * squared * g_factor;
+            self.first_active_node(gamma * grid.cutoff())
+        } else {
+            0
+        };
+        heat[..start].fill(0.0);
+        mu_integrand[..start].fill(0.0);
+        for i in start.saturating_sub(3)..start {
+            let (_, squared) = angular(i, ln_q[i] + ln_v + background.ln_a)?;
+            g_integrand[i] = q3c[i] * background.vertical.powi(2) * squared * g_factor;
+        }
+        Ok(start)
+    }
+
+    /// The flash march's constants at `c`.
+    fn flash_setting(&self, c: &Conditions, flash: FlashOptions) -> FlashSetting {
+        let th = self.thermal.expect("checked at construction");
+        FlashSetting {
+            velocity: c.velocity,
+            diffusivity: th.conductivity / (th.density * th.heat_capacity),
+            dwell_factor: flash.dwell_factor,
+            lateral_loss: flash.lateral_loss,
+        }
+    }
+
+    /// `H_i/(q³C q S b_T A_loss) = v (1 − ν²)/(ρ c_p)` (0 without thermal constants).
+    fn heat_factor(&self, c: &Conditions) -> f64 {
+        match self.thermal {
+            Some(th) => {
+                c.velocity * self.compound.plane_strain_factor() / (th.density * th.heat_capacity)
+            }
+            None => 0.0,
+        }
+    }
+
+    /// The tables of the fast flash march in lanes, where it applies: an isotropic spectrum,
+    /// a correction `s₀ + s₂P²` and flash heating with the separable heat sums.
+    fn lane_tables(&self) -> Option<LaneTables<'_>> {
+        let flash = self.options.flash?;
+        match (
+            &self.spectrum,
+            self.options.correction.quadratic_coefficients(),
+        ) {
+            (Spectrum::Isotropic { tables, .. }, Some(correction))
+                if flash.lateral_loss && self.flash_plan.is_some() =>
+            {
+                Some(LaneTables { tables, correction })
+            }
+            _ => None,
+        }
+    }
+
+    /// The fast flash march at `c` up to its first solved scale: the march's start, the
+    /// separable heat sum, and the scales kept at `T₀` ([`Self::background_scales`]).
+    fn flash_lane<'a>(
+        &'a self,
+        c: &Conditions,
+        background: TemperatureShift,
+        lanes: LaneTables<'a>,
+        scratch: &'a mut Scratch,
+    ) -> Result<FlashLane<'a>, FrictionError> {
+        let (grid, q3c) = (&self.grid, &self.q3c[..]);
+        let model = self.compound.modulus_model();
+        let angular = |_, ln_omega| lanes.tables.at_ln_omega(ln_omega, model);
+        let [g_integrand, mu_integrand, heat] = scratch.buffers(grid.len());
+        let buffers = [&mut *g_integrand, &mut *mu_integrand, &mut *heat];
+        let start = self.march_start(c, (grid, q3c), &angular, background, true, buffers)?;
+        let flash = self.options.flash.expect("lane_tables checked it");
+        let plan = self.flash_plan.as_ref().expect("lane_tables checked it");
+        let mut sum = SeparableSum::new(grid, plan, self.flash_setting(c, flash), start);
+        let mut bound = sum.rise_bound();
+        let heat_factor = self.heat_factor(c);
+        let (first, g, p) = self.background_scales(
+            c,
+            (grid, q3c),
+            lanes,
+            background,
+            start,
+            (&mut bound, flash.tolerance),
+            &mut sum,
+            heat_factor,
+            [&mut *g_integrand, &mut *mu_integrand, &mut *heat],
+        )?;
+        let inv_stress = self.compound.plane_strain_factor() / c.pressure;
+        Ok(FlashLane {
+            c: *c,
+            start,
+            first,
+            g_previous: g,
+            p_previous: p,
+            temperature: c.temperature,
+            sum,
+            solver: TemperatureSolver::default(),
+            tolerance: flash.tolerance,
+            heat_factor,
+            ln_v: c.velocity.ln(),
+            inv_stress,
+            g_factor: inv_stress * inv_stress / 8.0,
+            buffers: [g_integrand, mu_integrand, heat],
+        })
+    }
+
+    /// The solved scales of `N` velocities' fast flash marches ([`Self::flash_lane`]), side by
+    /// side: each lane marches alone until every lane has reached its first solved scale, and
+    /// from there the lanes take each scale together, their first evaluations interleaved
+    /// step by step ([`Self::lane_steps`]), so that the processor overlaps their chains of
+    /// dependent operations (a scale's temperature needs the heat of the one before). Each
+    /// lane's arithmetic is that of [`Self::march`] node by node, operation for operation: the
+    /// same bits (tests `fast_flash_march_equals_the_march_node_by_node`,
+    /// `velocity_pairs_equal_single_points`).
+    fn flash_lanes<const N: usize>(
+        &self,
+        lanes: LaneTables<'_>,
+        mut lane: [FlashLane<'_>; N],
+    ) -> Result<[Outcome; N], FrictionError> {
+        let n = self.grid.len();
+        let together = lane.iter().map(|l| l.first).max().unwrap_or(n);
+        for one in lane.iter_mut() {
+            for i in one.first..together {
+                self.lane_steps(lanes, std::array::from_mut(one), i)?;
+            }
+        }
+        for i in together..n {
+            self.lane_steps(lanes, &mut lane, i)?;
+        }
+        Ok(lane.map(|l| Outcome {
+            mu_visc: self.grid.integral_from(l.buffers[1], l.start),
+            area_ratio: l.p_previous,
+            surface_temperature: l.temperature,
+        }))
+    }
+
+    /// Node `i` of each lane: the heat sums and the guess, the first evaluation at the guess
+    /// (shift, tables, then the rest, each step for every lane before the next), the solver
+    /// where the first evaluation is not within the tolerance, and the node's record.
+    #[inline(always)]
+    fn lane_steps<const N: usize>(
+        &self,
+        lanes: LaneTables<'_>,
+        lane: &mut [FlashLane<'_>; N],
+        i: usize,
+    ) -> Result<(), FrictionError> {
+        let model = self.compound.modulus_model();
+        let mut node = [LaneNode::default(); N];
+        for (node, one) in node.iter_mut().zip(lane.iter_mut()) {
+            *node = self.lane_node(one, i);
+        }
+        // the first evaluations, one lane after the other (each a short run of instructions,
+        // so that the processor's window holds them together)
+        let mut first = [(0.0, Trial::default()); N];
+        for l in 0..N {
+            let shift = self.compound.shift_at(node[l].guess)?;
+            let integrals = lanes.tables.at_ln_omega(node[l].u + shift.ln_a, model)?;
+            first[l] = self.lane_trial(lanes, &lane[l].c, &node[l], shift, integrals);
+        }
+        for l in 0..N {
+            let (one, node, (f, state)) = (&mut lane[l], node[l], first[l]);
+            let c = one.c;
+            let (t, trial) = if (f - node.guess).abs() <= one.tolerance {
+                (f, state)
+            } else {
+                let rhs = |t| {
+                    let shift = self.compound.shift_at(t)?;
+                    let integrals = lanes.tables.at_ln_omega(node.u + shift.ln_a, model)?;
+                    Ok(self.lane_trial(lanes, &c, &node, shift, integrals))
+                };
+                let (background, tolerance) = (c.temperature, one.tolerance);
+                one.solver
+                    .solve_from(node.guess, (f, state), background, tolerance, rhs)?
+            };
+            let q3c = self.q3c[i];
+            let [g_integrand, mu_integrand, heat] = &mut one.buffers;
+            g_integrand[i] = trial.g_integrand;
+            mu_integrand[i] = q3c * trial.loss * trial.p * one.inv_stress / 2.0;
+            heat[i] = node.heat_per_loss * trial.loss;
+            (one.g_previous, one.p_previous, one.temperature) = (trial.g, trial.p, t);
+        }
+        Ok(())
+    }
+
+    /// A lane's node `i` before its temperature: `G` without the node's own sample, the heat
+    /// from the coarser scales, the kernel weight of the node's own heat, and the guess of
+    /// `T_i` from the heat extrapolated from the last two nodes.
+    #[inline(always)]
+    fn lane_node(&self, lane: &mut FlashLane<'_>, i: usize) -> LaneNode {
+        let grid = &self.grid;
+        let (q, ln_q, q3c) = (grid.wavevectors(), grid.ln_wavevectors(), &self.q3c);
+        let (base, own_weight) = if i == lane.start {
+            (0.0, q[i] - grid.cutoff())
+        } else {
+            let (before, w) = grid.march_step_split(lane.buffers[0], i);
+            (lane.g_previous + before, w)
+        };
+        let (earlier, own) = lane.sum.at_node(i, lane.buffers[2]);
+        let predicted = predicted_heat(lane.buffers[2], i, i - lane.start);
+        LaneNode {
+            base,
+            own_weight,
+            u: ln_q[i] + lane.ln_v,
+            q3c_g: q3c[i] * lane.g_factor,
+            heat_per_loss: lane.heat_factor * q3c[i] * q[i],
+            earlier,
+            own,
+            // × 1/π, not ÷ π: two divisions fewer on the march's dependent chain
+            guess: lane.c.temperature + (earlier + own * predicted) * FRAC_1_PI,
+        }
+    }
+
+    /// A lane's node at a trial temperature's `shift` and angular `integrals`
+    /// `(A_loss, A_mod)`: `(F(T), state)` of the temperature's fixed point.
+    #[inline(always)]
+    fn lane_trial(
+        &self,
+        lanes: LaneTables<'_>,
+        c: &Conditions,
+        node: &LaneNode,
+        shift: TemperatureShift,
+        (loss, squared): (f64, f64),
+    ) -> (f64, Trial) {
+        let (s0, s2) = lanes.correction;
+        let b = shift.vertical;
+        let g_integrand = node.q3c_g * b * b * squared;
+        let g = node.base + node.own_weight * g_integrand;
+        // erf(1/(2√G)) tabulated in G (2e-11 absolute; contact::persson)
+        let p = AreaTable::get().area(g);
+        let loss = (s0 + s2 * p * p) * b * loss;
+        let heat = node.heat_per_loss * loss;
+        let f = c.temperature + (node.earlier + node.own * heat) * FRAC_1_PI;
+        (
+            f,
+            Trial {
+                g_integrand,
+                g,
+                p,
+                loss,
+            },
+        )
+    }
+
     /// The march up the grid; see the module documentation. `background` is the compound's
     /// shift at `c.temperature`; `path` chooses the fast sums
     /// (skipped near-cut-off nodes, [`super::flash_march`]'s separable heat sums) or the
@@ -1041,40 +1370,24 @@ impl PerssonModel {
         let correction = self.options.correction;
         let wang_muser = matches!(correction, Correction::WangMuser);
         let [g_integrand, mu_integrand, heat] = scratch.buffers(n);
-        let (fast, plan, kept) = match path {
-            Path::Fast { plan, background } => (true, plan, background),
-            Path::Reference => (false, None, None),
+        let (fast, plan) = match path {
+            Path::Fast(plan) => (true, plan),
+            Path::Reference => (false, None),
         };
-        // the first node evaluated, and the G integrand at the background temperature on
-        // the backward rule's window below it
-        let start = match (fast, &profile) {
-            (true, None) => {
-                let (_, squared) = angular(0, ln_q[0] + ln_v + background.ln_a)?;
-                let gamma = q3c[0] * background.vertical.powi(2) * squared * g_factor;
-                self.first_active_node(gamma * grid.cutoff())
-            }
-            _ => 0,
-        };
-        // below it no heat and no μ integrand (both are read by the heat sums and the
-        // backward rule)
-        heat[..start].fill(0.0);
-        mu_integrand[..start].fill(0.0);
-        for i in start.saturating_sub(3)..start {
-            let (_, squared) = angular(i, ln_q[i] + ln_v + background.ln_a)?;
-            g_integrand[i] = q3c[i] * background.vertical.powi(2) * squared * g_factor;
-        }
+        let start = self.march_start(
+            c,
+            (grid, q3c),
+            &angular,
+            background,
+            fast && profile.is_none(),
+            [&mut *g_integrand, &mut *mu_integrand, &mut *heat],
+        )?;
         let mut g_previous = 0.0;
         let mut p_previous = 1.0;
         let mut temperature = c.temperature;
 
         let mut heat_sum = self.options.flash.map(|flash| {
-            let th = self.thermal.expect("checked at construction");
-            let setting = FlashSetting {
-                velocity: c.velocity,
-                diffusivity: th.conductivity / (th.density * th.heat_capacity),
-                dwell_factor: flash.dwell_factor,
-                lateral_loss: flash.lateral_loss,
-            };
+            let setting = self.flash_setting(c, flash);
             (flash.tolerance, HeatSum::new(grid, plan, setting, start))
         });
         // the scales below the first whose flash rise may reach the tolerance stay at T₀
@@ -1085,31 +1398,8 @@ impl PerssonModel {
         };
         let mut solver = TemperatureSolver::default();
         let area = AreaTable::get();
-        let heat_factor = match self.thermal {
-            Some(th) => c.velocity * plane_strain / (th.density * th.heat_capacity),
-            None => 0.0,
-        };
-        // the scales kept at T₀ in one loop where the spectrum and the correction allow it
-        let mut first = start;
-        if let (Some(kept), None, Some(bound), Some((tolerance, sum))) =
-            (kept, &profile, at_background.as_mut(), heat_sum.as_mut())
-        {
-            let buffers = [&mut *g_integrand, &mut *mu_integrand, &mut *heat];
-            let (end, g, p) = self.background_scales(
-                c,
-                (grid, q3c),
-                kept,
-                background,
-                start,
-                (bound, *tolerance),
-                sum,
-                heat_factor,
-                buffers,
-            )?;
-            (first, g_previous, p_previous) = (end, g, p);
-            at_background = None;
-        }
-        for i in first..n {
+        let heat_factor = self.heat_factor(c);
+        for i in start..n {
             // G before this node's own sample: G_i = base + w_i g_i
             let (base, own_weight) = if i == start {
                 (0.0, q[i] - grid.cutoff())
@@ -1166,14 +1456,7 @@ impl PerssonModel {
                         // own heat, and a guess of that heat extrapolated from the last two
                         at_background = None;
                         let (earlier, own) = sum.at_node(i, heat);
-                        let predicted = match i - start {
-                            0 => 0.0,
-                            1 => heat[i - 1],
-                            _ if heat[i - 2] > 0.0 => {
-                                heat[i - 1] * (heat[i - 1] / heat[i - 2]).clamp(0.5, 2.0)
-                            }
-                            _ => heat[i - 1],
-                        };
+                        let predicted = predicted_heat(heat, i, i - start);
                         // × 1/π, not ÷ π: two divisions fewer on the march's dependent chain
                         let guess = c.temperature + (earlier + own * predicted) * FRAC_1_PI;
                         let (t, trial) =
@@ -1263,15 +1546,35 @@ impl FrictionModel for PerssonModel {
     ) -> Result<Vec<FrictionResult>, FrictionError> {
         Conditions::new(1.0, temperature, pressure).validate()?;
         let shift = self.compound.shift_at(temperature)?;
-        let mut scratch = Scratch::default();
-        velocities
-            .iter()
-            .map(|&v| {
-                let c = Conditions::new(v, temperature, pressure);
-                c.validate()?;
-                self.evaluate_with(&c, shift, &mut scratch)
-            })
-            .collect()
+        let mut scratch = [Scratch::default(), Scratch::default()];
+        let conditions = |v: f64| {
+            let c = Conditions::new(v, temperature, pressure);
+            c.validate().map(|_| c)
+        };
+        let mut results = Vec::with_capacity(velocities.len());
+        // with flash heating on the fast march in lanes, two velocities side by side
+        if let Some(lanes) = self.lane_tables() {
+            let mut pairs = velocities.chunks_exact(2);
+            for pair in pairs.by_ref() {
+                let (a, b) = (conditions(pair[0])?, conditions(pair[1])?);
+                let [scratch_a, scratch_b] = &mut scratch;
+                let lane = [
+                    self.flash_lane(&a, shift, lanes, scratch_a)?,
+                    self.flash_lane(&b, shift, lanes, scratch_b)?,
+                ];
+                let [outcome_a, outcome_b] = self.flash_lanes(lanes, lane)?;
+                results.push(self.result(&a, outcome_a, shift)?);
+                results.push(self.result(&b, outcome_b, shift)?);
+            }
+            for &v in pairs.remainder() {
+                results.push(self.evaluate_with(&conditions(v)?, shift, &mut scratch[0])?);
+            }
+            return Ok(results);
+        }
+        for &v in velocities {
+            results.push(self.evaluate_with(&conditions(v)?, shift, &mut scratch[0])?);
+        }
+        Ok(results)
     }
 }
 
@@ -1348,10 +1651,11 @@ mod tests {
     }
 
     #[test]
-    fn background_scales_equal_the_march_node_by_node() {
-        // the fast flash march with its kept scales in one loop (background_scales) and the
-        // same march keeping them node by node: the same arithmetic, so the same bits, where
-        // every scale is kept (1 µm/s), some (1 mm/s, 1 m/s) or none (100 m/s)
+    fn fast_flash_march_equals_the_march_node_by_node() {
+        // the fast flash march (its kept scales in blocks, background_scales; its solved ones
+        // in a lane, flash_lanes) and the general march node by node: the same arithmetic, so
+        // the same bits, where every scale is kept (1 µm/s), some (1 mm/s, 1 m/s) or none
+        // (100 m/s)
         let compound = crate::material::builtin::compound("sbr_tread").unwrap();
         let road = crate::surface::builtin::surface("asphalt_sharp").unwrap();
         for correction in [Correction::None, Correction::Linear { gamma: 0.5 }] {
@@ -1366,10 +1670,7 @@ mod tests {
             };
             let model = m.compound.modulus_model();
             let angular = |_, ln_omega| tables.at_ln_omega(ln_omega, model);
-            let node_by_node = Path::Fast {
-                plan: m.flash_plan.as_ref(),
-                background: None,
-            };
+            let node_by_node = Path::Fast(m.flash_plan.as_ref());
             let mut scratch = Scratch::default();
             for v in [1e-6, 1e-3, 1.0, 100.0] {
                 let c = Conditions::new(v, 293.15, 3e5);
@@ -1397,6 +1698,35 @@ mod tests {
                     assert!(a.surface_temperature > c.temperature, "v = {v}");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn velocity_pairs_equal_single_points() {
+        // a flash curve marches its velocities two by two (flash_lanes); each result is the
+        // single point's to the last bit, for pairs whose kept scales end at different
+        // nodes and for the odd velocity at the end
+        let compound = crate::material::builtin::compound("sbr_tread").unwrap();
+        let road = crate::surface::builtin::surface("asphalt_sharp").unwrap();
+        let options = PerssonOptions {
+            flash: Some(FlashOptions::default()),
+            ..Default::default()
+        };
+        let m = PerssonModel::new(compound, Arc::new(road.psd), options).unwrap();
+        let velocities = [1e-6, 3.0, 1e-3, 1e-2, 0.5, 30.0, 1e-4];
+        let curve = m.evaluate_velocities(&velocities, 293.15, 3e5).unwrap();
+        for (&v, r) in velocities.iter().zip(&curve) {
+            let single = m.evaluate(&Conditions::new(v, 293.15, 3e5)).unwrap();
+            assert_eq!(r.mu.to_bits(), single.mu.to_bits(), "v = {v}");
+            assert_eq!(
+                r.area_ratio.to_bits(),
+                single.area_ratio.to_bits(),
+                "v = {v}"
+            );
+            assert_eq!(
+                r.diagnostics[0].value, single.diagnostics[0].value,
+                "v = {v}"
+            );
         }
     }
 }
