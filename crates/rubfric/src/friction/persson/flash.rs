@@ -267,8 +267,9 @@ impl SeparableKernel {
         self.scaled_coefficients(beta_squared, ln_beta, 1.0)
     }
 
-    /// `scale · c(β)`: [`Self::coefficients`] with a factor folded into the interpolation.
-    #[inline]
+    /// `scale · c(β)`: [`Self::coefficients`] with a factor folded into the interpolation
+    /// (the table inline, the two ends out of line).
+    #[inline(always)]
     pub fn scaled_coefficients(
         &self,
         beta_squared: f64,
@@ -276,13 +277,9 @@ impl SeparableKernel {
         scale: f64,
     ) -> [f64; SEPARABLE_TERMS] {
         let u = (ln_beta - self.u0) * self.inv_h;
-        if u < 0.0 {
-            return self.taylor(beta_squared.sqrt()).map(|c| c * scale);
-        }
         let j = cell_index(u, self.cells.len());
-        if j >= self.cells.len() {
-            let factor = scale / beta_squared;
-            return self.steady.map(|c| c * factor);
+        if u < 0.0 || j >= self.cells.len() {
+            return self.ends(beta_squared, u, scale);
         }
         let s = u - j as f64;
         let factor = scale / (1.0 + beta_squared);
@@ -292,6 +289,17 @@ impl SeparableKernel {
             c[n] = factor * (p0[n] + s * (p1[n] + s * (p2[n] + s * p3[n])));
         }
         c
+    }
+
+    /// [`Self::scaled_coefficients`] below and above the table.
+    #[inline(never)]
+    fn ends(&self, beta_squared: f64, u: f64, scale: f64) -> [f64; SEPARABLE_TERMS] {
+        if u < 0.0 {
+            self.taylor(beta_squared.sqrt()).map(|c| c * scale)
+        } else {
+            let factor = scale / beta_squared;
+            self.steady.map(|c| c * factor)
+        }
     }
 
     /// `c(β)` from `β`.
