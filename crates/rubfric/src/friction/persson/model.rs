@@ -1531,10 +1531,18 @@ impl FrictionModel for PerssonModel {
         }))
     }
 
+    /// Reuses the calling thread's work buffers from point to point (no allocation per
+    /// point; a fresh set where they are in use).
     fn evaluate(&self, conditions: &Conditions) -> Result<FrictionResult, FrictionError> {
         conditions.validate()?;
         let shift = self.compound.shift_at(conditions.temperature)?;
-        self.evaluate_with(conditions, shift, &mut Scratch::default())
+        thread_local! {
+            static SCRATCH: std::cell::RefCell<Scratch> = Default::default();
+        }
+        SCRATCH.with(|scratch| match scratch.try_borrow_mut() {
+            Ok(mut scratch) => self.evaluate_with(conditions, shift, &mut scratch),
+            Err(_) => self.evaluate_with(conditions, shift, &mut Scratch::default()),
+        })
     }
 
     /// Shifts once for the temperature and reuses the work buffers along the sweep.
