@@ -996,7 +996,7 @@ impl PerssonModel {
         &self,
         c: &Conditions,
         (grid, q3c): (&ScaleGrid, &[f64]),
-        kept: LaneTables<'_>,
+        lanes: LaneTables<'_>,
         shift: TemperatureShift,
         start: usize,
         (bound, tolerance): (&mut RiseBound<'_>, f64),
@@ -1008,9 +1008,13 @@ impl PerssonModel {
         let inv_stress = self.compound.plane_strain_factor() / c.pressure;
         let g_factor = inv_stress * inv_stress / 8.0;
         let ln_v = c.velocity.ln();
-        let (s0, s2) = kept.correction;
+        let (s0, s2) = lanes.correction;
         let b = shift.vertical;
-        let (tables, model, area) = (kept.tables, self.compound.modulus_model(), AreaTable::get());
+        let (tables, model, area) = (
+            lanes.tables,
+            self.compound.modulus_model(),
+            AreaTable::get(),
+        );
         // ln ω rises with q: one range check
         let inside = tables.covers(
             ln_q[start] + ln_v + shift.ln_a,
@@ -1018,7 +1022,7 @@ impl PerssonModel {
         );
         let (mut g_previous, mut p_previous) = (0.0, 1.0);
         // in blocks of nodes, each in passes without dependences between nodes (except the
-        // running sum of G), so that the table lookups, √ and erf pipeline; the bound stops
+        // running sum of G), so that the table lookups pipeline; the bound stops
         // the march inside a block (the nodes after it are overwritten by the solve)
         let mut from = start;
         while from < n {
@@ -1206,8 +1210,8 @@ impl PerssonModel {
 
     /// The solved scales of `N` velocities' fast flash marches ([`Self::flash_lane`]), side by
     /// side: each lane marches alone until every lane has reached its first solved scale, and
-    /// from there the lanes take each scale together, their first evaluations interleaved
-    /// step by step ([`Self::lane_steps`]), so that the processor overlaps their chains of
+    /// from there the lanes take each scale together, their first evaluations next to each
+    /// other ([`Self::lane_steps`]), so that the processor overlaps their chains of
     /// dependent operations (a scale's temperature needs the heat of the one before). Each
     /// lane's arithmetic is that of [`Self::march`] node by node, operation for operation: the
     /// same bits (tests `fast_flash_march_equals_the_march_node_by_node`,
@@ -1235,8 +1239,9 @@ impl PerssonModel {
     }
 
     /// Node `i` of each lane: the heat sums and the guess, the first evaluation at the guess
-    /// (shift, tables, then the rest, each step for every lane before the next), the solver
-    /// where the first evaluation is not within the tolerance, and the node's record.
+    /// (lane after lane: each a short run of instructions, so that the processor's window
+    /// holds the lanes' chains together), the solver where the first evaluation is not
+    /// within the tolerance, and the node's record.
     #[inline(always)]
     fn lane_steps<const N: usize>(
         &self,
@@ -1249,8 +1254,6 @@ impl PerssonModel {
         for (node, one) in node.iter_mut().zip(lane.iter_mut()) {
             *node = self.lane_node(one, i);
         }
-        // the first evaluations, one lane after the other (each a short run of instructions,
-        // so that the processor's window holds them together)
         let mut first = [(0.0, Trial::default()); N];
         for l in 0..N {
             let shift = self.compound.shift_at(node[l].guess)?;
