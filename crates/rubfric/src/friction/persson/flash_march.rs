@@ -223,8 +223,7 @@ impl RiseBound<'_> {
     /// `|T_i − T₀|`.
     #[inline]
     pub fn add(&mut self, i: usize, heat: f64) -> f64 {
-        self.sources += self.max_weight[i] * heat.abs();
-        let (q, beta_squared) = (self.q[i], self.b * self.q[i]);
+        let (q, beta_squared) = self.accumulate(i, heat);
         let kernel = (2.0 / (2.0 + beta_squared)).min(1.0 / beta_squared);
         self.dwell_times_q / q * kernel * self.sources
     }
@@ -233,10 +232,16 @@ impl RiseBound<'_> {
     /// `(t_i q_i/q_i) min(2/(2 + β²), 1/β²) Σ ≤ tol` ⟺ `Σ ≤ tol (q_i/(t_i q_i)) max(1 + β²/2, β²)`.
     #[inline]
     pub fn admits(&mut self, i: usize, heat: f64, tolerance: f64) -> bool {
-        self.sources += self.max_weight[i] * heat.abs();
-        let (q, beta_squared) = (self.q[i], self.b * self.q[i]);
+        let (q, beta_squared) = self.accumulate(i, heat);
         let inverse_kernel = (1.0 + 0.5 * beta_squared).max(beta_squared);
         self.sources <= tolerance * self.inverse_dwell_times_q * q * inverse_kernel
+    }
+
+    /// `Σ_{k≤i} ŵ_k |H_k|` with node `i`'s source added; `(q_i, β_i²)`.
+    #[inline(always)]
+    fn accumulate(&mut self, i: usize, heat: f64) -> (f64, f64) {
+        self.sources += self.max_weight[i] * heat.abs();
+        (self.q[i], self.b * self.q[i])
     }
 }
 

@@ -995,7 +995,6 @@ impl PerssonModel {
     fn background_scales(
         &self,
         c: &Conditions,
-        (grid, q3c): (&ScaleGrid, &[f64]),
         lanes: LaneTables<'_>,
         shift: TemperatureShift,
         start: usize,
@@ -1004,6 +1003,7 @@ impl PerssonModel {
         heat_factor: f64,
         [g_integrand, mu_integrand, heat]: [&mut [f64]; 3],
     ) -> Result<(usize, f64, f64), FrictionError> {
+        let (grid, q3c) = (&self.grid, &self.q3c);
         let (n, q, ln_q) = (grid.len(), grid.wavevectors(), grid.ln_wavevectors());
         let inv_stress = self.compound.plane_strain_factor() / c.pressure;
         let g_factor = inv_stress * inv_stress / 8.0;
@@ -1180,7 +1180,6 @@ impl PerssonModel {
         let heat_factor = self.heat_factor(c);
         let (first, g, p) = self.background_scales(
             c,
-            (grid, q3c),
             lanes,
             background,
             start,
