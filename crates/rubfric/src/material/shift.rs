@@ -41,8 +41,11 @@ pub enum ShiftError {
     Table(String),
 }
 
+#[allow(clippy::eq_op)] // `t - t` is the finiteness test, not a mistake
 fn check_temperature(t: f64) -> Result<(), ShiftError> {
-    if t > 0.0 && t.is_finite() {
+    // `t − t == 0` (false for ±∞ and NaN) rather than `t.is_finite()`, whose classification
+    // compiled to some thirty integer instructions on the flash march's path
+    if t > 0.0 && t - t == 0.0 {
         Ok(())
     } else {
         Err(ShiftError::BadTemperature(t))
@@ -370,6 +373,27 @@ impl VerticalShift {
 mod tests {
     use super::*;
     use crate::numerics::tolerance::{close, ALGEBRA};
+
+    #[test]
+    fn temperature_check_rejects_what_is_not_a_positive_finite_number() {
+        for t in [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            0.0,
+            -0.0,
+            -1.0,
+            -f64::MAX,
+        ] {
+            assert!(
+                matches!(check_temperature(t), Err(ShiftError::BadTemperature(_))),
+                "{t}"
+            );
+        }
+        for t in [f64::MIN_POSITIVE / 4.0, 1e-300, 293.15, 1e300, f64::MAX] {
+            assert!(check_temperature(t).is_ok(), "{t}");
+        }
+    }
 
     #[test]
     fn wlf_values_and_singularity() {

@@ -268,6 +268,8 @@ pub struct SeparableSum<'a> {
     start: usize,
     /// `M(i)`.
     moments: [f64; SEPARABLE_TERMS],
+    /// Whether the processor has AVX2 ([`Self::at_node`] runs its AVX2 copy).
+    avx2: bool,
 }
 
 impl<'a> SeparableSum<'a> {
@@ -291,6 +293,10 @@ impl<'a> SeparableSum<'a> {
             dwell_times_q: setting.dwell_factor * PI / setting.velocity,
             start,
             moments: [0.0; SEPARABLE_TERMS],
+            #[cfg(target_arch = "x86_64")]
+            avx2: std::arch::is_x86_feature_detected!("avx2"),
+            #[cfg(not(target_arch = "x86_64"))]
+            avx2: false,
         }
     }
 
@@ -306,9 +312,33 @@ impl<'a> SeparableSum<'a> {
         }
     }
 
-    /// [`HeatSum::at_node`].
+    /// [`HeatSum::at_node`]: [`Self::node_sums`], compiled for AVX2 where the processor has
+    /// it (its twelve-term arrays in three four-wide vectors instead of six two-wide ones;
+    /// the same operations, no fused multiply-adds, so the same bits: test
+    /// `avx2_sums_are_bit_identical`). Both paths of the flash march call it, so they agree
+    /// on every processor. Measured on the flash point (1 m/s): 139.2k → 121.4k
+    /// instructions, 18.6 → 17.7 µs back to back.
     #[inline]
     pub fn at_node(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: `avx2` is true only where the processor has AVX2 (checked in
+            // SeparableSum::new), the only requirement of a `target_feature` function.
+            return unsafe { self.node_sums_avx2(i, heat) };
+        }
+        self.node_sums(i, heat)
+    }
+
+    /// [`Self::node_sums`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn node_sums_avx2(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
+        self.node_sums(i, heat)
+    }
+
+    /// The sums of [`Self::at_node`].
+    #[inline(always)]
+    fn node_sums(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
         let plan = self.plan;
         // independent of the heat sources: π t_i c(β_i), σ_i and the contracted corrections
         let scale = PI * self.dwell_times_q / self.q[i];
@@ -490,6 +520,35 @@ mod tests {
                     assert!(
                         (s / s_ref - 1.0).abs() < SEPARABLE_ACCURACY,
                         "v = {v}, node {i}: {s} vs {s_ref}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_sums_are_bit_identical() {
+        // the AVX2 copy widens the vectors of the same operations: the same bits, node by
+        // node, on every kind of node of the grid (start, corrections, segment joints)
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let grid = grid();
+        let plan = FlashPlan::new(&grid);
+        let h = heat(grid.wavevectors());
+        for v in [1e-8, 1e-2, 1.0, 100.0] {
+            for start in [0, 40] {
+                let mut wide = SeparableSum::new(&grid, &plan, setting(v), start);
+                let mut narrow = SeparableSum::new(&grid, &plan, setting(v), start);
+                for i in start..grid.len() {
+                    // SAFETY: AVX2 checked above
+                    let (e, s) = unsafe { wide.node_sums_avx2(i, &h) };
+                    let (e_ref, s_ref) = narrow.node_sums(i, &h);
+                    assert_eq!(
+                        (e.to_bits(), s.to_bits()),
+                        (e_ref.to_bits(), s_ref.to_bits()),
+                        "v = {v}, start {start}, node {i}"
                     );
                 }
             }
