@@ -267,6 +267,24 @@ impl SeparableKernel {
         self.scaled_coefficients(beta_squared, ln_beta, 1.0)
     }
 
+    /// The table cell of `β`, the position in it and `scale/(1 + β²)`:
+    /// `scale · c(β) = factor · (p₀ + s(p₁ + s(p₂ + s p₃)))`; `None` outside the table (then
+    /// [`Self::scaled_coefficients`] takes the Taylor series or the steady state).
+    #[inline(always)]
+    pub fn cell(
+        &self,
+        beta_squared: f64,
+        ln_beta: f64,
+        scale: f64,
+    ) -> Option<(&[[f64; SEPARABLE_TERMS]; 4], f64, f64)> {
+        let u = (ln_beta - self.u0) * self.inv_h;
+        let j = cell_index(u, self.cells.len());
+        if u < 0.0 || j >= self.cells.len() {
+            return None;
+        }
+        Some((&self.cells[j], u - j as f64, scale / (1.0 + beta_squared)))
+    }
+
     /// `scale · c(β)`: [`Self::coefficients`] with a factor folded into the interpolation
     /// (the table inline, the two ends out of line).
     #[inline(always)]
@@ -276,14 +294,10 @@ impl SeparableKernel {
         ln_beta: f64,
         scale: f64,
     ) -> [f64; SEPARABLE_TERMS] {
-        let u = (ln_beta - self.u0) * self.inv_h;
-        let j = cell_index(u, self.cells.len());
-        if u < 0.0 || j >= self.cells.len() {
-            return self.ends(beta_squared, u, scale);
-        }
-        let s = u - j as f64;
-        let factor = scale / (1.0 + beta_squared);
-        let [p0, p1, p2, p3] = &self.cells[j];
+        let Some((cell, s, factor)) = self.cell(beta_squared, ln_beta, scale) else {
+            return self.ends(beta_squared, ln_beta < self.u0, scale);
+        };
+        let [p0, p1, p2, p3] = cell;
         let mut c = [0.0; SEPARABLE_TERMS];
         for n in 0..SEPARABLE_TERMS {
             c[n] = factor * (p0[n] + s * (p1[n] + s * (p2[n] + s * p3[n])));
@@ -293,8 +307,8 @@ impl SeparableKernel {
 
     /// [`Self::scaled_coefficients`] below and above the table.
     #[inline(never)]
-    fn ends(&self, beta_squared: f64, u: f64, scale: f64) -> [f64; SEPARABLE_TERMS] {
-        if u < 0.0 {
+    fn ends(&self, beta_squared: f64, below: bool, scale: f64) -> [f64; SEPARABLE_TERMS] {
+        if below {
             self.taylor(beta_squared.sqrt()).map(|c| c * scale)
         } else {
             let factor = scale / beta_squared;

@@ -116,6 +116,49 @@ fn dot(a: &[f64; SEPARABLE_TERMS], b: &[f64; SEPARABLE_TERMS]) -> f64 {
     (lanes[0] + lanes[2]) + (lanes[1] + lanes[3])
 }
 
+/// The twelve-term arrays of [`SeparableSum`] as three AVX2 vectors, and [`dot`] on them.
+#[cfg(target_arch = "x86_64")]
+mod wide {
+    use super::SEPARABLE_TERMS;
+    use std::arch::x86_64::*;
+
+    /// `[a₀..a₃], [a₄..a₇], [a₈..a₁₁]`.
+    pub type Wide = [__m256d; 3];
+
+    /// The array in three vectors.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn load(a: &[f64; SEPARABLE_TERMS]) -> Wide {
+        // SAFETY: three unaligned loads of a[0..4], a[4..8], a[8..12], inside the array
+        std::array::from_fn(|k| unsafe { _mm256_loadu_pd(a.as_ptr().add(4 * k)) })
+    }
+
+    /// The three vectors into the array.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn store(v: &Wide, out: &mut [f64; SEPARABLE_TERMS]) {
+        for (k, v) in v.iter().enumerate() {
+            // SAFETY: an unaligned store to out[4k..4k + 4], inside the array
+            unsafe { _mm256_storeu_pd(out.as_mut_ptr().add(4 * k), *v) }
+        }
+    }
+
+    /// [`super::dot`]: the four lanes `l` summed over the vectors, then `(l₀ + l₂) + (l₁ + l₃)`.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn dot(a: &Wide, b: &Wide) -> f64 {
+        let mut lanes = _mm256_setzero_pd();
+        for (a, b) in a.iter().zip(b) {
+            lanes = _mm256_add_pd(lanes, _mm256_mul_pd(*a, *b));
+        }
+        let pair = _mm_add_pd(
+            _mm256_castpd256_pd128(lanes),
+            _mm256_extractf128_pd::<1>(lanes),
+        );
+        _mm_cvtsd_f64(pair) + _mm_cvtsd_f64(_mm_unpackhi_pd(pair, pair))
+    }
+}
+
 /// `a rⁿ`, `n = 0..SEPARABLE_TERMS`.
 fn powers(a: f64, r: f64) -> [f64; SEPARABLE_TERMS] {
     let mut p = [a; SEPARABLE_TERMS];
@@ -312,12 +355,12 @@ impl<'a> SeparableSum<'a> {
         }
     }
 
-    /// [`HeatSum::at_node`]: [`Self::node_sums`], compiled for AVX2 where the processor has
-    /// it (its twelve-term arrays in three four-wide vectors instead of six two-wide ones;
-    /// the same operations, no fused multiply-adds, so the same bits: test
+    /// [`HeatSum::at_node`]: [`Self::node_sums`], or its AVX2 copy where the processor has
+    /// it (the twelve-term arrays in three four-wide vectors instead of six two-wide ones;
+    /// the same operations in the same order, no fused multiply-adds, so the same bits: test
     /// `avx2_sums_are_bit_identical`). Both paths of the flash march call it, so they agree
-    /// on every processor. Measured on the flash point (1 m/s): 139.2k → 121.4k
-    /// instructions, 18.6 → 17.7 µs back to back.
+    /// on every processor. Measured on the flash point (1 m/s): 139.2k → 110.0k
+    /// instructions per point, 19.0 → 16.8 µs back to back.
     #[inline]
     pub fn at_node(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
         #[cfg(target_arch = "x86_64")]
@@ -329,11 +372,54 @@ impl<'a> SeparableSum<'a> {
         self.node_sums(i, heat)
     }
 
-    /// [`Self::node_sums`] compiled for AVX2.
+    /// [`Self::node_sums`] in AVX2 vectors: each twelve-term array in three four-wide
+    /// registers (written with `core::arch` intrinsics: the compiler's own vectorisation of
+    /// `node_sums` mixed two- and four-wide halves with shuffles and reloads). The same
+    /// operations in the same order, so the same bits.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn node_sums_avx2(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
-        self.node_sums(i, heat)
+        use std::arch::x86_64::*;
+        use wide::{dot, load, store, Wide};
+        let plan = self.plan;
+        let scale = PI * self.dwell_times_q / self.q[i];
+        let ln_beta = 0.5 * (self.ln_b + self.ln_q[i]);
+        let beta_squared = self.b * self.q[i];
+        let c = match self.kernel.cell(beta_squared, ln_beta, scale) {
+            Some((cell, s, factor)) => {
+                let (s, factor) = (_mm256_set1_pd(s), _mm256_set1_pd(factor));
+                let [p0, p1, p2, p3] = cell.each_ref().map(|p| load(p));
+                std::array::from_fn(|k| {
+                    let inner = _mm256_add_pd(p2[k], _mm256_mul_pd(s, p3[k]));
+                    let inner = _mm256_add_pd(p1[k], _mm256_mul_pd(s, inner));
+                    let inner = _mm256_add_pd(p0[k], _mm256_mul_pd(s, inner));
+                    _mm256_mul_pd(factor, inner)
+                })
+            }
+            None => load(
+                &self
+                    .kernel
+                    .scaled_coefficients(beta_squared, ln_beta, scale),
+            ),
+        };
+        let own = plan.own_weight[i] * dot(&c, &[_mm256_set1_pd(1.0); 3]);
+        let range = plan.first[i]..plan.first[i + 1];
+        let corrected: f64 = plan.corrections[range]
+            .iter()
+            .map(|(k, p)| heat[*k] * dot(&c, &load(p)))
+            .sum();
+        let moments = if i > self.start {
+            // M(i) = (q_{i−1}/q_i)ⁿ (M(i−1) + W_{i−1} H_{i−1}), as `advance`
+            let added = _mm256_set1_pd(plan.weight[i - 1] * heat[i - 1]);
+            let (decay, old) = (load(&plan.decay[i]), load(&self.moments));
+            let new: Wide =
+                std::array::from_fn(|k| _mm256_mul_pd(decay[k], _mm256_add_pd(old[k], added)));
+            store(&new, &mut self.moments);
+            new
+        } else {
+            load(&self.moments)
+        };
+        (dot(&c, &moments) + corrected, own)
     }
 
     /// The sums of [`Self::at_node`].
@@ -529,15 +615,17 @@ mod tests {
     #[cfg(target_arch = "x86_64")]
     #[test]
     fn avx2_sums_are_bit_identical() {
-        // the AVX2 copy widens the vectors of the same operations: the same bits, node by
-        // node, on every kind of node of the grid (start, corrections, segment joints)
+        // the AVX2 copy does the same operations in four-wide vectors: the same bits, node by
+        // node, on every kind of node of the grid (start, corrections, segment joints) and
+        // in every range of the kernel (β from the Taylor end at 1e4 m/s to the steady end
+        // at 1e-8 m/s)
         if !std::arch::is_x86_feature_detected!("avx2") {
             return;
         }
         let grid = grid();
         let plan = FlashPlan::new(&grid);
         let h = heat(grid.wavevectors());
-        for v in [1e-8, 1e-2, 1.0, 100.0] {
+        for v in [1e-8, 1e-2, 1.0, 100.0, 1e4] {
             for start in [0, 40] {
                 let mut wide = SeparableSum::new(&grid, &plan, setting(v), start);
                 let mut narrow = SeparableSum::new(&grid, &plan, setting(v), start);
