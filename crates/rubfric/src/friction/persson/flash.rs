@@ -267,22 +267,36 @@ impl SeparableKernel {
         self.scaled_coefficients(beta_squared, ln_beta, 1.0)
     }
 
-    /// The table cell of `β`, the position in it and `scale/(1 + β²)`:
-    /// `scale · c(β) = factor · (p₀ + s(p₁ + s(p₂ + s p₃)))`; `None` outside the table (then
-    /// [`Self::scaled_coefficients`] takes the Taylor series or the steady state).
+    /// The table cell of `β`: `scale · c(β) = factor · (p₀ + s(p₁ + s(p₂ + s p₃)))` with
+    /// `factor = scale/(1 + β²)`; `None` outside the table (then [`Self::scaled_coefficients`]
+    /// takes the Taylor series or the steady state).
     #[inline(always)]
-    pub fn cell(
-        &self,
-        beta_squared: f64,
-        ln_beta: f64,
-        scale: f64,
-    ) -> Option<(&[[f64; SEPARABLE_TERMS]; 4], f64, f64)> {
+    pub fn cell(&self, beta_squared: f64, ln_beta: f64, scale: f64) -> Option<KernelCell<'_>> {
         let u = (ln_beta - self.u0) * self.inv_h;
         let j = cell_index(u, self.cells.len());
         if u < 0.0 || j >= self.cells.len() {
             return None;
         }
-        Some((&self.cells[j], u - j as f64, scale / (1.0 + beta_squared)))
+        Some(KernelCell {
+            index: j,
+            coefficients: &self.cells[j],
+            s: u - j as f64,
+            factor: scale / (1.0 + beta_squared),
+        })
+    }
+
+    /// The polynomial `K̃(r) = Σ_n c_n(β) rⁿ` at four fixed ratios `r`, tabulated on this
+    /// kernel's cells ([`RatioKernel`]).
+    pub fn ratio_kernel(&self, ratios: [f64; 4]) -> RatioKernel {
+        let ratio_powers = ratios.map(|r| powers(1.0, r));
+        let cells = self
+            .cells
+            .iter()
+            .map(|cell| {
+                cell.map(|p| ratio_powers.map(|r| p.iter().zip(&r).map(|(a, b)| a * b).sum()))
+            })
+            .collect();
+        RatioKernel { ratios, cells }
     }
 
     /// `scale · c(β)`: [`Self::coefficients`] with a factor folded into the interpolation
@@ -294,21 +308,16 @@ impl SeparableKernel {
         ln_beta: f64,
         scale: f64,
     ) -> [f64; SEPARABLE_TERMS] {
-        let Some((cell, s, factor)) = self.cell(beta_squared, ln_beta, scale) else {
-            return self.ends(beta_squared, ln_beta < self.u0, scale);
-        };
-        let [p0, p1, p2, p3] = cell;
-        let mut c = [0.0; SEPARABLE_TERMS];
-        for n in 0..SEPARABLE_TERMS {
-            c[n] = factor * (p0[n] + s * (p1[n] + s * (p2[n] + s * p3[n])));
+        match self.cell(beta_squared, ln_beta, scale) {
+            Some(cell) => cell.interpolate(),
+            None => self.outside(beta_squared, ln_beta, scale),
         }
-        c
     }
 
     /// [`Self::scaled_coefficients`] below and above the table.
     #[inline(never)]
-    fn ends(&self, beta_squared: f64, below: bool, scale: f64) -> [f64; SEPARABLE_TERMS] {
-        if below {
+    pub fn outside(&self, beta_squared: f64, ln_beta: f64, scale: f64) -> [f64; SEPARABLE_TERMS] {
+        if ln_beta < self.u0 {
             self.taylor(beta_squared.sqrt()).map(|c| c * scale)
         } else {
             let factor = scale / beta_squared;
@@ -350,6 +359,86 @@ impl SeparableKernel {
         }
         c
     }
+}
+
+/// A cell of [`SeparableKernel`]'s table ([`SeparableKernel::cell`]).
+#[derive(Debug, Clone, Copy)]
+pub struct KernelCell<'a> {
+    /// The cell's index.
+    pub index: usize,
+    /// Power-basis coefficients `[p₀, p₁, p₂, p₃]` of `(1 + β²) c` in the cell's variable.
+    pub coefficients: &'a [[f64; SEPARABLE_TERMS]; 4],
+    /// The cell's variable, in `[0, 1)`.
+    pub s: f64,
+    /// `scale/(1 + β²)`.
+    pub factor: f64,
+}
+
+impl KernelCell<'_> {
+    /// `scale · c(β)`.
+    #[inline(always)]
+    pub fn interpolate(&self) -> [f64; SEPARABLE_TERMS] {
+        let ([p0, p1, p2, p3], s) = (self.coefficients, self.s);
+        let mut c = [0.0; SEPARABLE_TERMS];
+        for n in 0..SEPARABLE_TERMS {
+            c[n] = self.factor * (p0[n] + s * (p1[n] + s * (p2[n] + s * p3[n])));
+        }
+        c
+    }
+
+    /// `scale · K̃(r_m)` at the ratios of `table`: `factor · (k₀ + s(k₁ + s(k₂ + s k₃)))`
+    /// (the Hermite interpolation is linear in the tabulated values, so this is
+    /// `Σ_n c_n r_mⁿ` of the interpolated `c`, to rounding).
+    #[inline(always)]
+    pub fn ratios(&self, table: &RatioKernel) -> [f64; 4] {
+        let ([k0, k1, k2, k3], s) = (table.cell(self.index), self.s);
+        let mut k = [0.0; 4];
+        for m in 0..4 {
+            k[m] = self.factor * (k0[m] + s * (k1[m] + s * (k2[m] + s * k3[m])));
+        }
+        k
+    }
+}
+
+/// `K̃(r) = Σ_n c_n(β) rⁿ` of [`SeparableKernel`] at four fixed ratios `r_m`, tabulated on
+/// its cells ([`SeparableKernel::ratio_kernel`]): per cell the power-basis coefficients (in
+/// the cell's variable) of `(1 + β²) K̃(r_m)`, `Σ_n p_{a,n} r_mⁿ` of the kernel's own — so
+/// that the flash march gets the kernel at the few ratios of a segment's end corrections
+/// from one four-wide cubic instead of four dot products of twelve terms.
+#[derive(Debug, Clone)]
+pub struct RatioKernel {
+    ratios: [f64; 4],
+    /// `[k₀, k₁, k₂, k₃]` per cell, each over the four ratios.
+    cells: Vec<[[f64; 4]; 4]>,
+}
+
+impl RatioKernel {
+    /// The four ratios.
+    pub fn ratios(&self) -> [f64; 4] {
+        self.ratios
+    }
+
+    /// The table of cell `index`.
+    #[inline(always)]
+    pub fn cell(&self, index: usize) -> &[[f64; 4]; 4] {
+        &self.cells[index]
+    }
+
+    /// `Σ_n c_n r_mⁿ` for given coefficients (the kernel's ends, outside its table).
+    #[cold]
+    #[inline(never)]
+    pub fn at_coefficients(&self, c: &[f64; SEPARABLE_TERMS]) -> [f64; 4] {
+        self.ratios.map(|r| polynomial(c, r))
+    }
+}
+
+/// `a rⁿ`, `n = 0..SEPARABLE_TERMS`.
+pub fn powers(a: f64, r: f64) -> [f64; SEPARABLE_TERMS] {
+    let mut p = [a; SEPARABLE_TERMS];
+    for n in 1..SEPARABLE_TERMS {
+        p[n] = p[n - 1] * r;
+    }
+    p
 }
 
 /// `Σ cₙ rⁿ` (Horner).
@@ -400,6 +489,33 @@ mod tests {
             .windows(2)
             .map(|w| adaptive(integrand, w[0], w[1], opts).unwrap().value)
             .sum()
+    }
+
+    #[test]
+    fn ratio_table_equals_the_polynomial_of_the_coefficients() {
+        // K̃(r) = Σ cₙ rⁿ from the ratio table against the polynomial of the interpolated
+        // coefficients, across the table's cells and beyond its ends: the same numbers to
+        // rounding (the Hermite interpolation is linear in the tabulated values)
+        let kernel = separable_kernel();
+        let ratios = [1.0, 0.93, 0.866, 0.806];
+        let table = kernel.ratio_kernel(ratios);
+        let mut beta = 1e-4;
+        while beta < 20.0 {
+            let (b2, ln_beta, scale) = (beta * beta, f64::ln(beta), 0.7);
+            let c = kernel.scaled_coefficients(b2, ln_beta, scale);
+            let k = match kernel.cell(b2, ln_beta, scale) {
+                Some(cell) => cell.ratios(&table),
+                None => table.at_coefficients(&c),
+            };
+            for (k, r) in k.iter().zip(ratios) {
+                let expected = polynomial(&c, r);
+                assert!(
+                    (k - expected).abs() <= 1e-13 * expected.abs(),
+                    "β = {beta}, r = {r}: {k} vs {expected}"
+                );
+            }
+            beta *= 1.013;
+        }
     }
 
     #[test]

@@ -20,6 +20,9 @@
 //!   whose partial weight `w^{(i)}_k` still differs from `W_k` (the end of the rule in the
 //!   current segment), evaluated from the same polynomial. O(N) per μ point; agrees with the
 //!   direct sum to the kernel's accuracy, 3e-7 (test `separable_sum_equals_the_direct_sum`).
+//!   Inside a segment uniform in `ln q` those nodes are `i − 1, i − 2, i − 3` at the same
+//!   ratios `q_k/q_i` for every `i`: there the kernel at the ratios (and at 1, for `σ_i`) comes
+//!   from a table of the segment ([`super::flash::RatioKernel`]) instead of four dot products.
 //!
 //! [`TemperatureSolver`] then solves `T_i = F(T_i)` by a secant iteration that remembers the
 //! slope of `F` from the node before.
@@ -37,7 +40,7 @@
 //! a running sum. The fast march keeps `T₀` on the scales up to the first where the bound
 //! exceeds the tolerance (their heat enters the moments as usual) and solves from there.
 
-use super::flash::{kernel, separable_kernel, SEPARABLE_TERMS};
+use super::flash::{kernel, powers, separable_kernel, RatioKernel, SEPARABLE_TERMS};
 use super::grid::ScaleGrid;
 use crate::friction::FrictionError;
 use crate::numerics::roots::{brent, expand_bracket, DEFAULT_TOLERANCE};
@@ -55,6 +58,11 @@ pub struct FlashPlan {
     /// `k < i` whose partial weight differs from the final one.
     first: Vec<usize>,
     corrections: Vec<(usize, [f64; SEPARABLE_TERMS])>,
+    /// The nodes inside a segment's rule (corrections at `i − 1`, `i − 2`, `i − 3` only, at
+    /// the segment's ratios), with their ratio table and the corrections' `w_k^{(i)} − W_k`.
+    standard: Vec<Option<StandardNode>>,
+    /// `K̃` at `[1, q_{i−1}/q_i, q_{i−2}/q_i, q_{i−3}/q_i]`, one table per segment.
+    ratio_sets: Vec<RatioKernel>,
     /// `(q_{i−1}/q_i)ⁿ`, `n = 0..SEPARABLE_TERMS` (unused at node 0).
     decay: Vec<[f64; SEPARABLE_TERMS]>,
     /// `ŵ_k = max_{i≥k} |w_k^{(i)}|`, for [`RiseBound`].
@@ -72,6 +80,8 @@ impl FlashPlan {
         let mut max_weight = vec![own_weight[0].abs(); n];
         let mut first = vec![0, 0];
         let mut corrections = Vec::new();
+        // nodes inside a segment's rule: (i, ratios, weight differences)
+        let mut inside = Vec::new();
         let mut partial = vec![0.0; n];
         for i in 1..n {
             partial[..=i].fill(0.0);
@@ -87,8 +97,14 @@ impl FlashPlan {
                     corrections.push((k, powers(delta, q[k] / q[i])));
                 }
             }
+            let own = &corrections[first[i]..];
+            if i >= 3 && own.iter().map(|(k, _)| *k).eq(i - 3..i) {
+                let ratios = [1.0, q[i - 1] / q[i], q[i - 2] / q[i], q[i - 3] / q[i]];
+                inside.push((i, ratios, [own[2].1[0], own[1].1[0], own[0].1[0]]));
+            }
             first.push(corrections.len());
         }
+        let (standard, ratio_sets) = standard_nodes(n, &inside);
         let decay = (0..n)
             .map(|i| powers(1.0, if i == 0 { 1.0 } else { q[i - 1] / q[i] }))
             .collect();
@@ -97,10 +113,77 @@ impl FlashPlan {
             own_weight,
             first,
             corrections,
+            standard,
+            ratio_sets,
             decay,
             max_weight,
         }
     }
+}
+
+/// A node of [`FlashPlan::standard`].
+#[derive(Debug, Clone, Copy)]
+struct StandardNode {
+    /// Its table in [`FlashPlan::ratio_sets`].
+    set: usize,
+    /// `w_k^{(i)} − W_k` for `k = i − 1, i − 2, i − 3`.
+    delta: [f64; 3],
+}
+
+impl StandardNode {
+    /// `Σ_m (w_{i−m}^{(i)} − W_{i−m}) H_{i−m} K̃(r_m)` from `k = scale · [K̃(1), K̃(r₁),
+    /// K̃(r₂), K̃(r₃)]`, oldest first (as the corrections of the general path).
+    #[inline(always)]
+    fn corrections(&self, k: &[f64; 4], heat: &[f64], i: usize) -> f64 {
+        let [d1, d2, d3] = self.delta;
+        heat[i - 3] * (d3 * k[3]) + heat[i - 2] * (d2 * k[2]) + heat[i - 1] * (d1 * k[1])
+    }
+}
+
+/// Relative gap below which nodes share a ratio table: the ratios of a segment uniform in
+/// `ln q` differ by rounding only (~1e-16); a gap ε moves `K̃(r)` by about `ε r K̃′(r)`,
+/// below 1e-11 of `K̃` against the kernel's own 3e-7.
+const RATIO_MATCH: f64 = 1e-12;
+
+/// Fewest consecutive nodes that get a ratio table (72 kB each): the nodes of a segment
+/// uniform in `ln q` share their ratios; those of the near-cut-off segment (uniform in
+/// `ln(q − q_L)`) have other ratios at every node and keep the dot products.
+const RATIO_RUN: usize = 8;
+
+/// [`FlashPlan::standard`] and its tables from the nodes inside a segment's rule
+/// (`(i, ratios, weight differences)` in order of `i`): runs of at least [`RATIO_RUN`] nodes
+/// whose ratios agree to [`RATIO_MATCH`] share the table of the run's first.
+fn standard_nodes(
+    n: usize,
+    inside: &[(usize, [f64; 4], [f64; 3])],
+) -> (Vec<Option<StandardNode>>, Vec<RatioKernel>) {
+    let same = |a: &[f64; 4], b: &[f64; 4]| {
+        a.iter()
+            .zip(b)
+            .all(|(a, b)| (a - b).abs() <= RATIO_MATCH * b)
+    };
+    let mut standard = vec![None; n];
+    let mut sets = Vec::new();
+    let mut from = 0;
+    while from < inside.len() {
+        let (first, ratios, _) = inside[from];
+        let run = inside[from..]
+            .iter()
+            .enumerate()
+            .take_while(|(j, (i, r, _))| *i == first + j && same(r, &ratios))
+            .count();
+        if run >= RATIO_RUN {
+            for &(i, _, delta) in &inside[from..from + run] {
+                standard[i] = Some(StandardNode {
+                    set: sets.len(),
+                    delta,
+                });
+            }
+            sets.push(separable_kernel().ratio_kernel(ratios));
+        }
+        from += run;
+    }
+    (standard, sets)
 }
 
 /// `Σ aₙ bₙ` in four interleaved partial sums (independent lanes, so that the sum
@@ -133,6 +216,24 @@ mod wide {
         std::array::from_fn(|k| unsafe { _mm256_loadu_pd(a.as_ptr().add(4 * k)) })
     }
 
+    /// Four values in one vector.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn load4(a: &[f64; 4]) -> __m256d {
+        // SAFETY: an unaligned load of the four values of the array
+        unsafe { _mm256_loadu_pd(a.as_ptr()) }
+    }
+
+    /// The vector's four values.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn store4(v: __m256d) -> [f64; 4] {
+        let mut out = [0.0; 4];
+        // SAFETY: an unaligned store of four values into the array
+        unsafe { _mm256_storeu_pd(out.as_mut_ptr(), v) };
+        out
+    }
+
     /// The three vectors into the array.
     #[inline]
     #[target_feature(enable = "avx2")]
@@ -157,15 +258,6 @@ mod wide {
         );
         _mm_cvtsd_f64(pair) + _mm_cvtsd_f64(_mm_unpackhi_pd(pair, pair))
     }
-}
-
-/// `a rⁿ`, `n = 0..SEPARABLE_TERMS`.
-fn powers(a: f64, r: f64) -> [f64; SEPARABLE_TERMS] {
-    let mut p = [a; SEPARABLE_TERMS];
-    for n in 1..SEPARABLE_TERMS {
-        p[n] = p[n - 1] * r;
-    }
-    p
 }
 
 /// Constants of the flash march at one speed.
@@ -355,7 +447,7 @@ impl<'a> SeparableSum<'a> {
         }
     }
 
-    /// [`HeatSum::at_node`]: [`Self::node_sums`], or its AVX2 copy where the processor has
+    /// [`HeatSum::at_node`]: the sums of `node_sums`, or their AVX2 copy where the processor has
     /// it (the twelve-term arrays in three four-wide vectors instead of six two-wide ones;
     /// the same operations in the same order, no fused multiply-adds, so the same bits: test
     /// `avx2_sums_are_bit_identical`). Both paths of the flash march call it, so they agree
@@ -380,34 +472,54 @@ impl<'a> SeparableSum<'a> {
     #[target_feature(enable = "avx2")]
     fn node_sums_avx2(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
         use std::arch::x86_64::*;
-        use wide::{dot, load, store, Wide};
+        use wide::{dot, load, load4, store, store4, Wide};
         let plan = self.plan;
         let scale = PI * self.dwell_times_q / self.q[i];
         let ln_beta = 0.5 * (self.ln_b + self.ln_q[i]);
         let beta_squared = self.b * self.q[i];
-        let c = match self.kernel.cell(beta_squared, ln_beta, scale) {
-            Some((cell, s, factor)) => {
-                let (s, factor) = (_mm256_set1_pd(s), _mm256_set1_pd(factor));
-                let [p0, p1, p2, p3] = cell.each_ref().map(|p| load(p));
-                std::array::from_fn(|k| {
-                    let inner = _mm256_add_pd(p2[k], _mm256_mul_pd(s, p3[k]));
-                    let inner = _mm256_add_pd(p1[k], _mm256_mul_pd(s, inner));
-                    let inner = _mm256_add_pd(p0[k], _mm256_mul_pd(s, inner));
-                    _mm256_mul_pd(factor, inner)
-                })
-            }
-            None => load(
-                &self
-                    .kernel
-                    .scaled_coefficients(beta_squared, ln_beta, scale),
-            ),
+        let cell = self.kernel.cell(beta_squared, ln_beta, scale);
+        // factor · (p₀ + s(p₁ + s(p₂ + s p₃))), as KernelCell::interpolate
+        let cubic = |[p0, p1, p2, p3]: [__m256d; 4], s: __m256d, factor: __m256d| {
+            let inner = _mm256_add_pd(p2, _mm256_mul_pd(s, p3));
+            let inner = _mm256_add_pd(p1, _mm256_mul_pd(s, inner));
+            let inner = _mm256_add_pd(p0, _mm256_mul_pd(s, inner));
+            _mm256_mul_pd(factor, inner)
         };
-        let own = plan.own_weight[i] * dot(&c, &[_mm256_set1_pd(1.0); 3]);
-        let range = plan.first[i]..plan.first[i + 1];
-        let corrected: f64 = plan.corrections[range]
-            .iter()
-            .map(|(k, p)| heat[*k] * dot(&c, &load(p)))
-            .sum();
+        let c: Wide = match &cell {
+            Some(cell) => {
+                let (s, factor) = (_mm256_set1_pd(cell.s), _mm256_set1_pd(cell.factor));
+                let [p0, p1, p2, p3] = cell.coefficients.each_ref().map(|p| load(p));
+                std::array::from_fn(|k| cubic([p0[k], p1[k], p2[k], p3[k]], s, factor))
+            }
+            None => load(&self.kernel.outside(beta_squared, ln_beta, scale)),
+        };
+        let (own, corrected) = match plan.standard[i] {
+            Some(node) => {
+                // σ_i and the three corrections from the segment's ratio table
+                let table = &plan.ratio_sets[node.set];
+                let k = match &cell {
+                    Some(cell) => {
+                        let (s, factor) = (_mm256_set1_pd(cell.s), _mm256_set1_pd(cell.factor));
+                        let rows = table.cell(cell.index).each_ref().map(|r| load4(r));
+                        store4(cubic(rows, s, factor))
+                    }
+                    None => {
+                        let c = self.kernel.outside(beta_squared, ln_beta, scale);
+                        table.at_coefficients(&c)
+                    }
+                };
+                (plan.own_weight[i] * k[0], node.corrections(&k, heat, i))
+            }
+            None => {
+                let own = plan.own_weight[i] * dot(&c, &[_mm256_set1_pd(1.0); 3]);
+                let range = plan.first[i]..plan.first[i + 1];
+                let corrected: f64 = plan.corrections[range]
+                    .iter()
+                    .map(|(k, p)| heat[*k] * dot(&c, &load(p)))
+                    .sum();
+                (own, corrected)
+            }
+        };
         let moments = if i > self.start {
             // M(i) = (q_{i−1}/q_i)ⁿ (M(i−1) + W_{i−1} H_{i−1}), as `advance`
             let added = _mm256_set1_pd(plan.weight[i - 1] * heat[i - 1]);
@@ -429,15 +541,34 @@ impl<'a> SeparableSum<'a> {
         // independent of the heat sources: π t_i c(β_i), σ_i and the contracted corrections
         let scale = PI * self.dwell_times_q / self.q[i];
         let ln_beta = 0.5 * (self.ln_b + self.ln_q[i]);
-        let c = self
-            .kernel
-            .scaled_coefficients(self.b * self.q[i], ln_beta, scale);
-        let own = plan.own_weight[i] * dot(&c, &[1.0; SEPARABLE_TERMS]);
-        let range = plan.first[i]..plan.first[i + 1];
-        let corrected: f64 = plan.corrections[range]
-            .iter()
-            .map(|(k, p)| heat[*k] * dot(&c, p))
-            .sum();
+        let beta_squared = self.b * self.q[i];
+        let (c, own, corrected) = match plan.standard[i] {
+            Some(node) => {
+                // σ_i and the three corrections from the segment's ratio table
+                let table = &plan.ratio_sets[node.set];
+                let (c, k) = match self.kernel.cell(beta_squared, ln_beta, scale) {
+                    Some(cell) => (cell.interpolate(), cell.ratios(table)),
+                    None => {
+                        let c = self.kernel.outside(beta_squared, ln_beta, scale);
+                        (c, table.at_coefficients(&c))
+                    }
+                };
+                let own = plan.own_weight[i] * k[0];
+                (c, own, node.corrections(&k, heat, i))
+            }
+            None => {
+                let c = self
+                    .kernel
+                    .scaled_coefficients(beta_squared, ln_beta, scale);
+                let own = plan.own_weight[i] * dot(&c, &[1.0; SEPARABLE_TERMS]);
+                let range = plan.first[i]..plan.first[i + 1];
+                let corrected: f64 = plan.corrections[range]
+                    .iter()
+                    .map(|(k, p)| heat[*k] * dot(&c, p))
+                    .sum();
+                (c, own, corrected)
+            }
+        };
         self.advance(i, heat);
         (dot(&c, &self.moments) + corrected, own)
     }
