@@ -451,8 +451,8 @@ impl<'a> SeparableSum<'a> {
     /// it (the twelve-term arrays in three four-wide vectors instead of six two-wide ones;
     /// the same operations in the same order, no fused multiply-adds, so the same bits: test
     /// `avx2_sums_are_bit_identical`). Both paths of the flash march call it, so they agree
-    /// on every processor. Measured on the flash point (1 m/s): 139.2k → 110.0k
-    /// instructions per point, 19.0 → 16.8 µs back to back.
+    /// on every processor. Measured on the flash point (1 m/s), with the ratio tables:
+    /// 139.2k → 104.3k instructions per point, 20.2 → 17.3 µs back to back.
     #[inline]
     pub fn at_node(&mut self, i: usize, heat: &[f64]) -> (f64, f64) {
         #[cfg(target_arch = "x86_64")]
@@ -504,8 +504,10 @@ impl<'a> SeparableSum<'a> {
                         store4(cubic(rows, s, factor))
                     }
                     None => {
-                        let c = self.kernel.outside(beta_squared, ln_beta, scale);
-                        table.at_coefficients(&c)
+                        // beyond the table: the sums of the coefficients just computed
+                        let mut coefficients = [0.0; SEPARABLE_TERMS];
+                        store(&c, &mut coefficients);
+                        table.at_coefficients(&coefficients)
                     }
                 };
                 (plan.own_weight[i] * k[0], node.corrections(&k, heat, i))
