@@ -843,7 +843,6 @@ impl PerssonModel {
         profile: Option<&mut ScaleProfile>,
     ) -> Result<Outcome, FrictionError> {
         let model = self.compound.modulus_model();
-        let (grid, q3c, plan) = (&self.grid, &self.q3c, self.flash_plan.as_ref());
         match &self.spectrum {
             Spectrum::Isotropic { tables, .. } => {
                 if let (Some(lanes), None) = (self.lane_tables(), &profile) {
@@ -852,31 +851,31 @@ impl PerssonModel {
                     return Ok(outcome);
                 }
                 let angular = |_, ln_omega| tables.at_ln_omega(ln_omega, model);
-                self.march(
-                    c,
-                    grid,
-                    q3c,
-                    angular,
-                    background,
-                    Path::Fast(plan),
-                    scratch,
-                    profile,
-                )
+                self.fast_general_march(c, angular, background, scratch, profile)
             }
             Spectrum::Anisotropic { integrals, .. } => {
                 let angular = |i, ln_omega| Ok(integrals.at(i, ln_omega, model));
-                self.march(
-                    c,
-                    grid,
-                    q3c,
-                    angular,
-                    background,
-                    Path::Fast(plan),
-                    scratch,
-                    profile,
-                )
+                self.fast_general_march(c, angular, background, scratch, profile)
             }
         }
+    }
+
+    /// [`Self::march`] on the fast path over the model's own grid with its flash plan, with
+    /// the `angular` integrals of either kind of spectrum.
+    fn fast_general_march<A>(
+        &self,
+        c: &Conditions,
+        angular: A,
+        background: TemperatureShift,
+        scratch: &mut Scratch,
+        profile: Option<&mut ScaleProfile>,
+    ) -> Result<Outcome, FrictionError>
+    where
+        A: Fn(usize, f64) -> Result<(f64, f64), FrictionError>,
+    {
+        let path = Path::Fast(self.flash_plan.as_ref());
+        let (grid, q3c) = (&self.grid, &self.q3c);
+        self.march(c, grid, q3c, angular, background, path, scratch, profile)
     }
 
     /// The march without flash heating and with a local correction factor (no recursion):
@@ -1627,6 +1626,13 @@ impl PerssonModel {
 mod tests {
     use super::*;
 
+    /// The built-in tread compound on the built-in sharp asphalt (the benchmarks' pair).
+    fn tread_on_sharp_asphalt(options: PerssonOptions) -> PerssonModel {
+        let compound = crate::material::builtin::compound("sbr_tread").unwrap();
+        let road = crate::surface::builtin::surface("asphalt_sharp").unwrap();
+        PerssonModel::new(compound, Arc::new(road.psd), options).unwrap()
+    }
+
     #[cfg(target_arch = "x86_64")]
     #[test]
     fn avx2_isothermal_path_is_bit_identical() {
@@ -1635,9 +1641,7 @@ mod tests {
         if !std::arch::is_x86_feature_detected!("avx2") {
             return;
         }
-        let compound = crate::material::builtin::compound("sbr_tread").unwrap();
-        let road = crate::surface::builtin::surface("asphalt_sharp").unwrap();
-        let m = PerssonModel::new(compound, Arc::new(road.psd), PerssonOptions::default()).unwrap();
+        let m = tread_on_sharp_asphalt(PerssonOptions::default());
         let Spectrum::Isotropic {
             tables, isothermal, ..
         } = &m.spectrum
@@ -1666,15 +1670,12 @@ mod tests {
         // in a lane, flash_lanes) and the general march node by node: the same arithmetic, so
         // the same bits, where every scale is kept (1 µm/s), some (1 mm/s, 1 m/s) or none
         // (100 m/s)
-        let compound = crate::material::builtin::compound("sbr_tread").unwrap();
-        let road = crate::surface::builtin::surface("asphalt_sharp").unwrap();
         for correction in [Correction::None, Correction::Linear { gamma: 0.5 }] {
-            let options = PerssonOptions {
+            let m = tread_on_sharp_asphalt(PerssonOptions {
                 flash: Some(FlashOptions::default()),
                 correction,
                 ..Default::default()
-            };
-            let m = PerssonModel::new(compound.clone(), Arc::new(road.psd), options).unwrap();
+            });
             let Spectrum::Isotropic { tables, .. } = &m.spectrum else {
                 unreachable!()
             };
@@ -1716,13 +1717,10 @@ mod tests {
         // a flash curve marches its velocities two by two (flash_lanes); each result is the
         // single point's to the last bit, for pairs whose kept scales end at different
         // nodes and for the odd velocity at the end
-        let compound = crate::material::builtin::compound("sbr_tread").unwrap();
-        let road = crate::surface::builtin::surface("asphalt_sharp").unwrap();
-        let options = PerssonOptions {
+        let m = tread_on_sharp_asphalt(PerssonOptions {
             flash: Some(FlashOptions::default()),
             ..Default::default()
-        };
-        let m = PerssonModel::new(compound, Arc::new(road.psd), options).unwrap();
+        });
         let velocities = [1e-6, 3.0, 1e-3, 1e-2, 0.5, 30.0, 1e-4];
         let curve = m.evaluate_velocities(&velocities, 293.15, 3e5).unwrap();
         for (&v, r) in velocities.iter().zip(&curve) {
