@@ -413,11 +413,6 @@ pub struct RatioKernel {
 }
 
 impl RatioKernel {
-    /// The four ratios.
-    pub fn ratios(&self) -> [f64; 4] {
-        self.ratios
-    }
-
     /// The table of cell `index`.
     #[inline(always)]
     pub fn cell(&self, index: usize) -> &[[f64; 4]; 4] {
