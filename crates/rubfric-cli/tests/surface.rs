@@ -595,7 +595,7 @@ fn undefined_points_are_refused_then_filled() {
             .split_whitespace()
             .map(|c| {
                 k += 1;
-                if k % 37 == 0 || (900..905).contains(&k) {
+                if k.is_multiple_of(37) || (900..905).contains(&k) {
                     holes += 1;
                     "NaN".to_string()
                 } else {

@@ -52,7 +52,7 @@ pub fn signed_index(k: usize, n: usize) -> i64 {
 /// Multiplicity of half-plane column `kx` in the full plane: 1 for `kx = 0` and for the
 /// Nyquist column of an even `nx` (their conjugates are in the same column), else 2.
 pub fn column_multiplicity(kx: usize, nx: usize) -> f64 {
-    if kx == 0 || (nx % 2 == 0 && kx == nx / 2) {
+    if kx == 0 || (nx.is_multiple_of(2) && kx == nx / 2) {
         1.0
     } else {
         2.0

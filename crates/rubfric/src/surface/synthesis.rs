@@ -331,7 +331,7 @@ pub fn filter_map(
             if kx == 0 && ky == 0 {
                 continue;
             }
-            let self_conjugate_column = kx == 0 || (nx % 2 == 0 && kx == nx / 2);
+            let self_conjugate_column = kx == 0 || (nx.is_multiple_of(2) && kx == nx / 2);
             let partner = (ny - ky) % ny;
             if self_conjugate_column && partner < ky {
                 // Set, as the conjugate of its partner, when the partner was drawn.
@@ -381,7 +381,7 @@ pub fn filter_profile(
             continue;
         }
         any = true;
-        *d = draw(rng, variance, amplitudes, n % 2 == 0 && k == n / 2);
+        *d = draw(rng, variance, amplitudes, n.is_multiple_of(2) && k == n / 2);
     }
     if !any {
         return Err(SynthesisError::EmptySpectrum);

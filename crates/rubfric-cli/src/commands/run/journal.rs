@@ -323,26 +323,21 @@ fn remove_tree(dir: &Path) -> CliResult<()> {
 
 /// The lock of a run directory: two runs (or two `--resume`) never write one directory.
 ///
-/// On Unix it is an advisory `flock` on `DIR/.rubfric/lock`, which the operating system
-/// releases when the process ends, however it ends: a killed run leaves no stale lock, and
-/// `--resume` continues it at once. The file holds the PID of the holder, for the message
-/// of a refused run; it is left in place (removing a locked file would let a third run lock
-/// a new file while a second still waits on the old one).
-///
-/// Elsewhere the file itself is the lock, created with `create_new` and removed on drop; a
-/// run that is killed leaves it behind, and the message says how to remove it.
+/// An exclusive lock on `DIR/.rubfric/lock` through the standard library's
+/// [`std::fs::File::try_lock`] (`flock` on Unix, `LockFileEx` on Windows), which the
+/// operating system releases when the process ends, however it ends: a killed run leaves no
+/// stale lock, and `--resume` continues it at once. The file holds the PID of the holder,
+/// for the message of a refused run (where the platform lets another process read a locked
+/// file); it is left in place (removing a locked file would let a third run lock a new file
+/// while a second still waits on the old one).
 pub struct RunLock {
-    #[cfg_attr(unix, allow(dead_code))]
-    path: PathBuf,
     /// Kept open: closing it releases the lock.
     _file: std::fs::File,
 }
 
 impl RunLock {
-    #[cfg(unix)]
     fn take(path: &Path) -> CliResult<RunLock> {
         use std::io::{Read, Seek, Write};
-        use std::os::unix::io::AsRawFd;
         let mut file = std::fs::OpenOptions::new()
             .read(true)
             .write(true)
@@ -350,66 +345,28 @@ impl RunLock {
             .truncate(false)
             .open(path)
             .context(path.display())?;
-        // SAFETY: flock on a file descriptor this function owns; no memory is shared.
-        let locked = unsafe { libc::flock(file.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) } == 0;
-        if !locked {
-            let error = std::io::Error::last_os_error();
-            if error.kind() != std::io::ErrorKind::WouldBlock {
+        match file.try_lock() {
+            Ok(()) => {}
+            Err(std::fs::TryLockError::WouldBlock) => {
+                let mut holder = String::new();
+                let _ = file.read_to_string(&mut holder);
+                return fail(format!(
+                    "{}: another rubfric run{} is writing this directory; wait for it to end, or choose another --out",
+                    run_dir_of(path).display(),
+                    match holder.trim() {
+                        "" => String::new(),
+                        pid => format!(" (process {pid})"),
+                    }
+                ));
+            }
+            Err(std::fs::TryLockError::Error(error)) => {
                 return fail(format!("{}: cannot lock: {error}", path.display()));
             }
-            let mut holder = String::new();
-            let _ = file.read_to_string(&mut holder);
-            return fail(format!(
-                "{}: another rubfric run{} is writing this directory; wait for it to end, or choose another --out",
-                run_dir_of(path).display(),
-                match holder.trim() {
-                    "" => String::new(),
-                    pid => format!(" (process {pid})"),
-                }
-            ));
         }
         file.set_len(0).context(path.display())?;
         file.rewind().context(path.display())?;
         writeln!(file, "{}", std::process::id()).context(path.display())?;
-        Ok(RunLock {
-            path: path.to_path_buf(),
-            _file: file,
-        })
-    }
-
-    #[cfg(not(unix))]
-    fn take(path: &Path) -> CliResult<RunLock> {
-        use std::io::Write;
-        match std::fs::OpenOptions::new()
-            .write(true)
-            .create_new(true)
-            .open(path)
-        {
-            Ok(mut file) => {
-                writeln!(file, "{}", std::process::id()).context(path.display())?;
-                Ok(RunLock {
-                    path: path.to_path_buf(),
-                    _file: file,
-                })
-            }
-            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
-                let holder = std::fs::read_to_string(path).unwrap_or_default();
-                fail(format!(
-                    "{}: locked by rubfric process {}; if that process is no longer running (a run that was killed), remove {} and run again",
-                    run_dir_of(path).display(),
-                    holder.trim(),
-                    path.display()
-                ))
-            }
-            Err(e) => fail(format!("{}: {e}", path.display())),
-        }
-    }
-}
-
-#[cfg(not(unix))]
-impl Drop for RunLock {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_file(&self.path);
+        Ok(RunLock { _file: file })
     }
 }
 

@@ -131,7 +131,7 @@ impl LineDissipation {
                 } else {
                     n as i64 - nx as i64
                 };
-                if m == 0 || (nx % 2 == 0 && n == nx / 2) {
+                if m == 0 || (nx.is_multiple_of(2) && n == nx / 2) {
                     return Complex64::new(0.0, 0.0);
                 }
                 let e = modulus(m.unsigned_abs() as usize);

@@ -53,7 +53,7 @@ fn blocks(bin: &Bin<'_>) -> Result<Vec<Block>, ReadErrorKind> {
             "the first block is '{dir_name}' of type {dir_kind}, not the directory"
         )));
     }
-    if dir_len < BLOCK || dir_len % BLOCK != 0 {
+    if dir_len < BLOCK || !dir_len.is_multiple_of(BLOCK) {
         return Err(bin.corrupt(format!(
             "the directory length {dir_len} is not a multiple of {BLOCK}"
         )));

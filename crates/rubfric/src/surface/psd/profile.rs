@@ -160,7 +160,7 @@ impl Psd1d {
     pub fn sum(&self, f: impl Fn(f64) -> f64) -> f64 {
         let mut total = 0.0;
         for (k, &c) in self.c.iter().enumerate() {
-            let m = if k == 0 || (self.n % 2 == 0 && k == self.n / 2) {
+            let m = if k == 0 || (self.n.is_multiple_of(2) && k == self.n / 2) {
                 1.0
             } else {
                 2.0
