@@ -1155,6 +1155,7 @@ mod tests {
             static_friction: false,
             options: OPTIONS,
             example: "",
+            builder: None,
             build: |o, _, _| {
                 Ok(Box::new(ClosedForm {
                     q1: o.number("q1").unwrap_or(1e6),

@@ -9,12 +9,15 @@
 //!   measured friction coefficients (Levenberg-Marquardt), with standard errors,
 //!   correlations, an explicit verdict on parameters the data do not determine, and the
 //!   confidence band of the fitted curve.
+//! * [`synthetic`]: friction measurements made by a model with known parameters and noise,
+//!   for round trips of those fits.
 //!
 //! Everything here returns values (results, warnings, errors); nothing prints.
 
 pub mod master_curve;
 pub mod model_fit;
 pub mod shift_fit;
+pub mod synthetic;
 
 pub use master_curve::{
     check_van_gurp_palmen, pairwise_shifts, superpose, HorizontalShifts, IsothermalSweep,

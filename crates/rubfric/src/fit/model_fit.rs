@@ -42,7 +42,8 @@
 
 use super::FitError;
 use crate::friction::{
-    Conditions, FrictionModel, ModelEntry, ModelOptions, OptionKind, OptionValue, Range, Sweep,
+    Conditions, FrictionModel, ModelBuilder, ModelEntry, ModelOptions, OptionKind, OptionValue,
+    Range, Sweep,
 };
 use crate::material::Compound;
 use crate::surface::input::Surface;
@@ -389,6 +390,8 @@ struct Setup<'a> {
     bounds: Vec<(f64, f64)>,
     /// Whether the natural coordinate is `ln x`.
     logarithmic: Vec<bool>,
+    /// Prepares the model for each set of parameters, keeping what does not depend on them.
+    builder: Box<dyn ModelBuilder + 'a>,
 }
 
 impl<'a> Setup<'a> {
@@ -491,6 +494,7 @@ impl<'a> Setup<'a> {
             transforms,
             bounds,
             logarithmic,
+            builder: entry.builder(problem.compound, problem.surface),
         })
     }
 
@@ -508,12 +512,10 @@ impl<'a> Setup<'a> {
         for (p, &v) in self.problem.parameters.iter().zip(x) {
             options.set(p.name.clone(), OptionValue::Number(v));
         }
-        (self.problem.entry.build)(&options, self.problem.compound, self.problem.surface).map_err(
-            |e| Failure {
-                point: None,
-                reason: e.to_string(),
-            },
-        )
+        self.builder.build(&options).map_err(|e| Failure {
+            point: None,
+            reason: e.to_string(),
+        })
     }
 
     /// μ at `conditions` with parameters `x`.

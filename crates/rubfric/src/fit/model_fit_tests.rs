@@ -3,44 +3,14 @@
 //! named; bad input is refused naming the key.
 
 use super::*;
+use crate::fit::synthetic::{
+    catalog_example, conditions_grid as grid, noisy_friction, PerssonRoundTrip,
+};
 use crate::friction::{Catalog, ModelEntry, OptionKind, Range};
 use crate::numerics::grid::logspace;
-use crate::scenario::{parse_scenario, Scenario};
-use crate::surface::resolve_surface;
-use crate::units::ZERO_CELSIUS;
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha20Rng;
-use rand_distr::StandardNormal;
-use std::path::Path;
 
 /// Relative noise of the synthetic measurements.
 const NOISE: f64 = 0.03;
-
-/// A model's example scenario (its compound, surface and fixed options) with `extra`
-/// lines added to its `[models.NAME]` table.
-fn example(entry: &ModelEntry, extra: &str) -> (Scenario, Compound, Surface) {
-    let text = format!(
-        "{}\n{extra}\n[conditions]\nvelocities = [\"1 m/s\"]\ntemperatures = [\"20 C\"]\npressures = [\"0.3 MPa\"]\n",
-        entry.example
-    );
-    let scenario = parse_scenario(&text, Path::new("."), &Catalog::product())
-        .unwrap_or_else(|e| panic!("{}: {e}\n{text}", entry.name));
-    let compound = scenario.load_compound().unwrap();
-    let surface = resolve_surface(&scenario.surface).unwrap();
-    (scenario, compound, surface)
-}
-
-/// `velocities` at each of `temperatures` (°C) and pressure `pressure`.
-fn grid(velocities: &[f64], temperatures_c: &[f64], pressure: f64) -> Vec<Conditions> {
-    temperatures_c
-        .iter()
-        .flat_map(|&t| {
-            velocities
-                .iter()
-                .map(move |&v| Conditions::new(v, ZERO_CELSIUS + t, pressure))
-        })
-        .collect()
-}
 
 /// μ of `entry` with `options` at `conditions`, each times `1 + NOISE·N(0, 1)`.
 fn measured(
@@ -52,18 +22,7 @@ fn measured(
     seed: u64,
 ) -> Vec<FrictionObservation> {
     let model = (entry.build)(options, compound, surface).unwrap();
-    let mut rng = ChaCha20Rng::seed_from_u64(seed);
-    conditions
-        .iter()
-        .map(|c| {
-            let mu = model.evaluate(c).unwrap().mu;
-            let n: f64 = rng.sample(StandardNormal);
-            FrictionObservation {
-                conditions: *c,
-                mu: mu * (1.0 + NOISE * n),
-            }
-        })
-        .collect()
+    noisy_friction(model.as_ref(), conditions, NOISE, seed).unwrap()
 }
 
 /// Asserts that every parameter came back within 2 standard errors of `truth`, and that
@@ -107,7 +66,7 @@ fn toy() -> ModelEntry {
 #[test]
 fn toy_parameters_come_back_within_two_sigma() {
     let entry = toy();
-    let (_, compound, surface) = example(&entry, "");
+    let (_, compound, surface) = catalog_example(&entry, "").unwrap();
     let mut truth = ModelOptions::new();
     truth.set("amplitude", OptionValue::Number(0.7));
     truth.set("shift_per_kelvin", OptionValue::Number(0.12));
@@ -154,7 +113,7 @@ fn a_parameter_without_effect_is_not_identifiable() {
     // At 20 C alone the toy's shift x = log10 v + k (T − 293.15 K) + 2 does not depend on
     // k: its column of the Jacobian is zero.
     let entry = toy();
-    let (_, compound, surface) = example(&entry, "");
+    let (_, compound, surface) = catalog_example(&entry, "").unwrap();
     let mut truth = ModelOptions::new();
     truth.set("amplitude", OptionValue::Number(0.7));
     let conditions = grid(&logspace(1e-6, 1.0, 20), &[20.0], 3e5);
@@ -184,46 +143,34 @@ fn a_parameter_without_effect_is_not_identifiable() {
     assert_eq!(fit.correlation[1], vec![None, None]);
 }
 
-/// The Persson model of its catalog example (sbr_tread on the self-affine road, no flash
-/// heating) with Persson's shear law for the adhesive term, its constants as options.
-fn persson_setup() -> (ModelEntry, Compound, Surface, ModelOptions) {
-    let entry = Catalog::product().get("persson").copied().unwrap();
-    let (scenario, compound, surface) = example(&entry, "adhesion = \"persson\"");
-    let mut fixed = scenario.models[0].options.clone();
-    fixed.set("flash", OptionValue::Bool(false));
-    (entry, compound, surface, fixed)
-}
-
-fn persson_truth(fixed: &ModelOptions, q1: f64, tau: f64, v0: f64, width: f64) -> ModelOptions {
-    let mut o = fixed.clone();
-    o.set("q1", OptionValue::Number(q1));
-    o.set("adhesion_peak_shear_stress", OptionValue::Number(tau));
-    o.set("adhesion_peak_velocity", OptionValue::Number(v0));
-    o.set("adhesion_width", OptionValue::Number(width));
-    o
+/// The true value of parameter `name` of the Persson round trip.
+fn persson_truth(name: &str) -> f64 {
+    PerssonRoundTrip::TRUTH
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|&(_, v)| v)
+        .unwrap()
 }
 
 #[test]
 fn persson_q1_and_adhesion_come_back_from_a_decade_away() {
-    let (entry, compound, surface, fixed) = persson_setup();
-    let (q1, tau, v0, width) = (2e5, 4e6, 1e-3, 0.08);
-    let truth = persson_truth(&fixed, q1, tau, v0, width);
-    let conditions = grid(&logspace(1e-7, 1.0, 20), &[0.0, 20.0, 40.0], 3e5);
-    let data = measured(&entry, &truth, &compound, &surface, &conditions, 3);
+    let example = PerssonRoundTrip::new(3).unwrap();
     // q1 and τ_f0 to fit, started a decade off; v0 and c held at their values.
-    let mut held = fixed.clone();
-    held.set("adhesion_peak_velocity", OptionValue::Number(v0));
-    held.set("adhesion_width", OptionValue::Number(width));
+    let held = example.holding(&["adhesion_peak_velocity", "adhesion_width"]);
+    let (q1, tau) = (
+        persson_truth("q1"),
+        persson_truth("adhesion_peak_shear_stress"),
+    );
     let parameters = [
         FreeParameter::new("q1", q1 / 10.0).within(1e4, 1e6),
         FreeParameter::new("adhesion_peak_shear_stress", tau * 10.0),
     ];
     let fit = fit_model(&ModelFitProblem {
-        entry: &entry,
+        entry: &example.entry,
         fixed: &held,
-        compound: &compound,
-        surface: &surface,
-        data: &data,
+        compound: &example.compound,
+        surface: &example.surface,
+        data: &example.data,
         parameters: &parameters,
         residuals: ResidualForm::Log,
     })
@@ -234,36 +181,41 @@ fn persson_q1_and_adhesion_come_back_from_a_decade_away() {
 
 #[test]
 fn persson_three_parameters_come_back_within_two_sigma() {
-    let (entry, compound, surface, fixed) = persson_setup();
-    let (q1, tau, v0, width) = (2e5, 4e6, 1e-3, 0.08);
-    let truth = persson_truth(&fixed, q1, tau, v0, width);
-    let conditions = grid(&logspace(1e-7, 1.0, 20), &[0.0, 20.0, 40.0], 3e5);
-    let data = measured(&entry, &truth, &compound, &surface, &conditions, 4);
-    let mut held = fixed.clone();
-    held.set("adhesion_width", OptionValue::Number(width));
-    let parameters = [
-        FreeParameter::new("q1", 5e5).within(1e4, 1e6),
-        FreeParameter::new("adhesion_peak_shear_stress", 1e6),
-        FreeParameter::new("adhesion_peak_velocity", 1e-2),
-    ];
-    let fit = fit_model(&ModelFitProblem {
-        entry: &entry,
+    let example = PerssonRoundTrip::new(4).unwrap();
+    let (held, parameters) = example.three_parameters();
+    let problem = ModelFitProblem {
+        entry: &example.entry,
         fixed: &held,
-        compound: &compound,
-        surface: &surface,
-        data: &data,
+        compound: &example.compound,
+        surface: &example.surface,
+        data: &example.data,
         parameters: &parameters,
         residuals: ResidualForm::Log,
-    })
-    .unwrap();
+    };
+    let fit = fit_model(&problem).unwrap();
     assert!(fit.all_identified(), "{:?}", fit.outcomes);
-    assert_recovered(
-        &fit,
-        &[
-            ("q1", q1),
-            ("adhesion_peak_shear_stress", tau),
-            ("adhesion_peak_velocity", v0),
-        ],
+    let names = ["q1", "adhesion_peak_shear_stress", "adhesion_peak_velocity"];
+    let truth: Vec<(&str, f64)> = names.iter().map(|&n| (n, persson_truth(n))).collect();
+    assert_recovered(&fit, &truth);
+
+    // The Persson entry's builder keeps the angular tables between preparations; the fit
+    // through it equals, to the last bit, the fit that prepares the model from scratch at
+    // every evaluation (the same entry without its builder), and so does the band.
+    assert!(example.entry.builder.is_some());
+    let plain_entry = ModelEntry {
+        builder: None,
+        ..example.entry
+    };
+    let plain_problem = ModelFitProblem {
+        entry: &plain_entry,
+        ..problem
+    };
+    let plain = fit_model(&plain_problem).unwrap();
+    assert_eq!(fit, plain);
+    let conditions: Vec<Conditions> = example.data.iter().map(|d| d.conditions).collect();
+    assert_eq!(
+        fit.prediction_band(&problem, &conditions).unwrap(),
+        plain.prediction_band(&plain_problem, &conditions).unwrap()
     );
 }
 
@@ -290,8 +242,7 @@ fn kluppel_heinrich_fit(count: usize) {
         .take(count)
         .collect();
     assert_eq!(names.len(), count, "{:?}", entry.options);
-    let (scenario, compound, surface) = example(&entry, "");
-    let fixed = scenario.models[0].options.clone();
+    let (fixed, compound, surface) = catalog_example(&entry, "").unwrap();
     let mut truth = fixed.clone();
     let true_values = [30.0, 1.3];
     let starts = [(60.0, 1.0, 500.0), (1.05, 1.0, 3.0)];
@@ -323,8 +274,7 @@ fn kluppel_heinrich_fit(count: usize) {
 #[test]
 fn bad_parameters_are_refused_naming_the_key() {
     let entry = Catalog::product().get("persson").copied().unwrap();
-    let (scenario, compound, surface) = example(&entry, "");
-    let fixed = scenario.models[0].options.clone();
+    let (fixed, compound, surface) = catalog_example(&entry, "").unwrap();
     let data: Vec<FrictionObservation> = grid(&logspace(1e-4, 1.0, 5), &[20.0], 3e5)
         .into_iter()
         .map(|c| FrictionObservation {

@@ -18,6 +18,31 @@ use std::fmt;
 pub type BuildFn =
     fn(&ModelOptions, &Compound, &Surface) -> Result<Box<dyn FrictionModel>, FrictionError>;
 
+/// Makes a [`ModelBuilder`] for one compound-surface pair.
+pub type BuilderFn = for<'a> fn(&'a Compound, &'a Surface) -> Box<dyn ModelBuilder + 'a>;
+
+/// A model prepared many times for one compound-surface pair with different options (the
+/// trial parameters of a fit), keeping between preparations what does not depend on the
+/// options. Each model it builds equals the entry's [`ModelEntry::build`] of the same
+/// options, compound and surface to the last bit.
+pub trait ModelBuilder: Send + Sync {
+    /// The model prepared with `options`.
+    fn build(&self, options: &ModelOptions) -> Result<Box<dyn FrictionModel>, FrictionError>;
+}
+
+/// The builder of an entry that keeps nothing: each model is prepared from scratch.
+struct PlainBuilder<'a> {
+    build: BuildFn,
+    compound: &'a Compound,
+    surface: &'a Surface,
+}
+
+impl ModelBuilder for PlainBuilder<'_> {
+    fn build(&self, options: &ModelOptions) -> Result<Box<dyn FrictionModel>, FrictionError> {
+        (self.build)(options, self.compound, self.surface)
+    }
+}
+
 /// A model of the catalog: what it is, what it needs and gives, and how to prepare it.
 #[derive(Clone, Copy)]
 pub struct ModelEntry {
@@ -44,6 +69,10 @@ pub struct ModelEntry {
     pub example: &'static str,
     /// Prepares the model.
     pub build: BuildFn,
+    /// A builder that keeps the option-independent part of the preparation between
+    /// preparations ([`ModelBuilder`]); `None` for a model whose preparation is cheap
+    /// ([`Self::builder`] then prepares from scratch each time).
+    pub builder: Option<BuilderFn>,
 }
 
 impl fmt::Debug for ModelEntry {
@@ -56,6 +85,23 @@ impl fmt::Debug for ModelEntry {
 }
 
 impl ModelEntry {
+    /// A builder of this model for `compound` and `surface`: the entry's own
+    /// ([`Self::builder`]), or one that calls [`Self::build`] each time.
+    pub fn builder<'a>(
+        &self,
+        compound: &'a Compound,
+        surface: &'a Surface,
+    ) -> Box<dyn ModelBuilder + 'a> {
+        match self.builder {
+            Some(make) => make(compound, surface),
+            None => Box::new(PlainBuilder {
+                build: self.build,
+                compound,
+                surface,
+            }),
+        }
+    }
+
     /// The spec of option `name`, if the model has it.
     pub fn option(&self, name: &str) -> Option<&'static OptionSpec> {
         self.options.iter().find(|o| o.name == name)

@@ -18,7 +18,7 @@ pub mod shear;
 #[cfg(feature = "toy-model")]
 pub mod toy;
 
-pub use catalog::{Catalog, CatalogError, ModelEntry, OptionError};
+pub use catalog::{Catalog, CatalogError, ModelBuilder, ModelEntry, OptionError};
 pub use options::{ModelOptions, OnlyWith, OptionKind, OptionSpec, OptionValue, Range};
 
 use thiserror::Error;

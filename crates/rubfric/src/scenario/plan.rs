@@ -696,6 +696,7 @@ pub(crate) mod tests {
                 static_friction: false,
                 options: OPTIONS,
                 example: "",
+                builder: None,
                 build: |o, _, _| {
                     Ok(Box::new(ClosedForm {
                         q1: o.number("q1").unwrap_or(1e6),
@@ -712,6 +713,7 @@ pub(crate) mod tests {
                 static_friction: false,
                 options: &[],
                 example: "",
+                builder: None,
                 build: |_, _, _| Ok(Box::new(Constant)),
             },
         ])

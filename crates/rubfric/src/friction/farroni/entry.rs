@@ -161,6 +161,7 @@ compound = "builtin:sbr_tread"
 wavy = { wavelength = "5 mm", amplitude = "0.05 mm" }
 [models.farroni]
 "#,
+        builder: None,
         build: |o, compound, surface| Ok(Box::new(build(o, compound, surface)?)),
     }
 }

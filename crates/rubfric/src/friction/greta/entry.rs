@@ -183,6 +183,7 @@ compound = "builtin:sbr_tread"
 surface = "builtin:greta_asphalt_b"
 [models.greta]
 "#,
+        builder: None,
         build: |o, compound, surface| Ok(Box::new(build(o, compound, surface)?)),
     }
 }

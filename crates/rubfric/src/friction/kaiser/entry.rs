@@ -117,6 +117,7 @@ compound = "builtin:kaiser_fkm1"
 surface = "builtin:steel_ground_across"
 [models.kaiser]
 "#,
+        builder: None,
         build: |o, compound, surface| {
             let upper_cutoff = match (o.number("q1"), o.number("rms_slope")) {
                 (Some(_), Some(slope)) => {

@@ -63,6 +63,7 @@ compound = "builtin:sbr_tread"
 kluppel = { fractal_dimension = 2.14, xi_perp = "0.81 mm", xi_par = "3.87 mm" }
 [models.kluppel-heinrich]
 "#,
+        builder: None,
         build: |o, compound, surface| {
             let bad = |name: &str, value: f64, reason: &str| FrictionError::BadParameter {
                 name: name.into(),

@@ -4,11 +4,14 @@
 use super::model::{
     AdhesionChoice, Correction, FlashOptions, PerssonModel, PerssonOptions, UpperCutoff,
 };
-use crate::friction::catalog::ModelEntry;
+use super::tables::{AngularTables, TableOptions};
+use crate::friction::catalog::{ModelBuilder, ModelEntry};
 use crate::friction::options::{ModelOptions, OnlyWith, OptionSpec, Range};
-use crate::friction::FrictionError;
-use crate::material::{AdhesionParameters, Compound, PerssonShear};
+use crate::friction::{FrictionError, FrictionModel};
+use crate::material::{AdhesionParameters, Compound, ModulusModel, PerssonShear};
+use crate::surface::input::Surface;
 use crate::units::Kind;
+use std::sync::OnceLock;
 
 /// Options of `persson` (see [`PerssonOptions`] for their meaning and defaults).
 const PERSSON_OPTIONS: &[OptionSpec] = &[
@@ -89,61 +92,123 @@ self_affine = { hurst = 0.86, c0 = "6.75e-16 m^4", q0 = "1.62e3 1/m", q1 = "1e6 
 [models.persson]
 flash = true
 "#,
-        build: |o, compound, surface| {
-            let upper_cutoff = match (o.number("q1"), o.number("rms_slope")) {
-                (Some(_), Some(slope)) => {
-                    return Err(FrictionError::BadParameter {
-                        name: "rms_slope".into(),
-                        value: slope,
-                        reason: "give q1 or rms_slope, not both".into(),
-                    })
+        build: |o, compound, surface| build(o, compound, surface, &|_, _| None),
+        builder: Some(|compound, surface| {
+            Box::new(Builder {
+                compound,
+                surface,
+                tables: OnceLock::new(),
+            })
+        }),
+    }
+}
+
+/// The isotropic model's angular tables for the compound at hand, or `None` to compute them
+/// (called with the compound's modulus model and the table options).
+type KeptTables<'k> =
+    dyn Fn(&dyn ModulusModel, TableOptions) -> Option<Result<AngularTables, FrictionError>> + 'k;
+
+/// The model of `o` for `compound` and `surface`, the angular tables taken from `kept`
+/// where it has them.
+fn build(
+    o: &ModelOptions,
+    compound: &Compound,
+    surface: &Surface,
+    kept: &KeptTables<'_>,
+) -> Result<Box<dyn FrictionModel>, FrictionError> {
+    let upper_cutoff = match (o.number("q1"), o.number("rms_slope")) {
+        (Some(_), Some(slope)) => {
+            return Err(FrictionError::BadParameter {
+                name: "rms_slope".into(),
+                value: slope,
+                reason: "give q1 or rms_slope, not both".into(),
+            })
+        }
+        (Some(q1), None) => UpperCutoff::Wavevector(q1),
+        (None, Some(slope)) => UpperCutoff::RmsSlope(slope),
+        (None, None) => UpperCutoff::Spectrum,
+    };
+    let gamma = o.number("gamma").unwrap_or(0.5);
+    let correction = match o.text("correction") {
+        Some("none") => Correction::None,
+        Some("wang-muser") => Correction::WangMuser,
+        _ => Correction::Linear { gamma },
+    };
+    let flash = (o.flag("flash") == Some(true)).then(FlashOptions::default);
+    let adhesion = match o.text("adhesion") {
+        Some("persson") => AdhesionChoice::Persson,
+        Some("kluppel") => AdhesionChoice::Kluppel,
+        _ => AdhesionChoice::None,
+    };
+    let compound = &with_shear_options(o, compound, adhesion)?;
+    let options = PerssonOptions {
+        upper_cutoff,
+        lower_cutoff: o.number("q0"),
+        correction,
+        flash,
+        adhesion,
+        ..PerssonOptions::default()
+    };
+    let direction = o.number("direction");
+    match (&surface.anisotropic, direction) {
+        (Some(psd), _) => Ok(Box::new(PerssonModel::anisotropic(
+            compound.clone(),
+            psd.clone(),
+            direction.unwrap_or(0.0),
+            options,
+        )?)),
+        (None, Some(theta)) => Err(FrictionError::BadParameter {
+            name: "direction".into(),
+            value: theta,
+            reason: "a sliding direction needs an anisotropic surface (give the \
+                     surface anisotropy = { ratio = ... })"
+                .into(),
+        }),
+        (None, None) => {
+            let psd = surface.require_psd()?.clone();
+            Ok(Box::new(PerssonModel::with_tables(
+                compound.clone(),
+                psd,
+                options,
+                |model, table_options| {
+                    kept(model, table_options)
+                        .unwrap_or_else(|| AngularTables::new(model, table_options))
+                },
+            )?))
+        }
+    }
+}
+
+/// The builder of `persson` ([`ModelBuilder`]): it keeps the angular tables of an isotropic
+/// surface, which depend only on the compound's modulus model and the table options, none
+/// of them a model option (the shear options replace the compound's adhesion constants, not
+/// its modulus). The grid, `q³C`, the shear law and, on an anisotropic surface, the
+/// directional integrals depend on the cut-offs and are prepared anew.
+struct Builder<'a> {
+    compound: &'a Compound,
+    surface: &'a Surface,
+    /// The tables with the options they were computed for (at the first preparation).
+    tables: OnceLock<(TableOptions, Result<AngularTables, FrictionError>)>,
+}
+
+impl ModelBuilder for Builder<'_> {
+    fn build(&self, options: &ModelOptions) -> Result<Box<dyn FrictionModel>, FrictionError> {
+        build(
+            options,
+            self.compound,
+            self.surface,
+            &|model, table_options| {
+                // keyed on what the tables depend on: the same modulus model (the compound's,
+                // shared by its copies with other adhesion constants) and the same options
+                if !std::ptr::addr_eq(model, self.compound.modulus_model()) {
+                    return None;
                 }
-                (Some(q1), None) => UpperCutoff::Wavevector(q1),
-                (None, Some(slope)) => UpperCutoff::RmsSlope(slope),
-                (None, None) => UpperCutoff::Spectrum,
-            };
-            let gamma = o.number("gamma").unwrap_or(0.5);
-            let correction = match o.text("correction") {
-                Some("none") => Correction::None,
-                Some("wang-muser") => Correction::WangMuser,
-                _ => Correction::Linear { gamma },
-            };
-            let flash = (o.flag("flash") == Some(true)).then(FlashOptions::default);
-            let adhesion = match o.text("adhesion") {
-                Some("persson") => AdhesionChoice::Persson,
-                Some("kluppel") => AdhesionChoice::Kluppel,
-                _ => AdhesionChoice::None,
-            };
-            let compound = &with_shear_options(o, compound, adhesion)?;
-            let options = PerssonOptions {
-                upper_cutoff,
-                lower_cutoff: o.number("q0"),
-                correction,
-                flash,
-                adhesion,
-                ..PerssonOptions::default()
-            };
-            let direction = o.number("direction");
-            match (&surface.anisotropic, direction) {
-                (Some(psd), _) => Ok(Box::new(PerssonModel::anisotropic(
-                    compound.clone(),
-                    psd.clone(),
-                    direction.unwrap_or(0.0),
-                    options,
-                )?)),
-                (None, Some(theta)) => Err(FrictionError::BadParameter {
-                    name: "direction".into(),
-                    value: theta,
-                    reason: "a sliding direction needs an anisotropic surface (give the \
-                             surface anisotropy = { ratio = ... })"
-                        .into(),
-                }),
-                (None, None) => {
-                    let psd = surface.require_psd()?.clone();
-                    Ok(Box::new(PerssonModel::new(compound.clone(), psd, options)?))
-                }
-            }
-        },
+                let (kept_options, tables) = self
+                    .tables
+                    .get_or_init(|| (table_options, AngularTables::new(model, table_options)));
+                (*kept_options == table_options).then(|| tables.clone())
+            },
+        )
     }
 }
 

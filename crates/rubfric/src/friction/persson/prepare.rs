@@ -7,10 +7,10 @@ use super::grid::ScaleGrid;
 use super::isothermal::{isothermal_heads, IsothermalGrid};
 use super::model::{FastPath, PerssonModel, Spectrum};
 use super::options::{AdhesionChoice, Correction, PerssonOptions, UpperCutoff};
-use super::tables::AngularTables;
+use super::tables::{AngularTables, TableOptions};
 use crate::friction::shear::ShearLaw;
 use crate::friction::FrictionError;
-use crate::material::{Compound, ThermalProperties};
+use crate::material::{Compound, ModulusModel, ThermalProperties};
 use crate::surface::anisotropic::{AngularMean, AnisotropicPsd};
 use crate::surface::IsotropicPsd;
 use std::sync::Arc;
@@ -199,8 +199,20 @@ impl PerssonModel {
         psd: Arc<dyn IsotropicPsd>,
         options: PerssonOptions,
     ) -> Result<Self, FrictionError> {
+        Self::with_tables(compound, psd, options, AngularTables::new)
+    }
+
+    /// [`Self::new`] with the angular tables from `tables`, called once the options are
+    /// checked, with the compound's modulus model and `options.tables` (the catalog entry's
+    /// builder passes tables it keeps from an earlier preparation).
+    pub(super) fn with_tables(
+        compound: Compound,
+        psd: Arc<dyn IsotropicPsd>,
+        options: PerssonOptions,
+        tables: impl FnOnce(&dyn ModulusModel, TableOptions) -> Result<AngularTables, FrictionError>,
+    ) -> Result<Self, FrictionError> {
         let prepared = Prepared::new(&compound, psd.as_ref(), &options, &psd.breakpoints())?;
-        let tables = AngularTables::new(compound.modulus_model(), options.tables)?;
+        let tables = tables(compound.modulus_model(), options.tables)?;
         let q3c = q3c(&prepared.grid, Some(psd.as_ref()));
         let isothermal = IsothermalGrid {
             heads: isothermal_heads(&prepared.grid, psd.as_ref()),

@@ -107,6 +107,7 @@ kluppel = { fractal_dimension = 2.14, xi_perp = "0.81 mm", xi_par = "3.87 mm" }
 [models.toy]
 amplitude = 0.8
 "#,
+        builder: None,
         build: |o, _, _| {
             Ok(Box::new(ToyModel {
                 amplitude: o.number("amplitude").unwrap_or(1.0),
