@@ -15,9 +15,11 @@
 //!   apart), one bounded below only is `x = lo + e^u`, above only `x = hi − e^u`, a free
 //!   one `x = x₀ u`. The bounds are the user's intersected with the option's own range
 //!   (a positive option is bounded below by 0).
-//! * **Jacobian** by forward differences in `u` during the iterations; the model is
-//!   prepared anew for each set of parameters (its options change), the columns in
-//!   parallel.
+//! * **Jacobian** by forward differences in `u` during the iterations, the columns in
+//!   parallel. The model is prepared for each set of parameters (its options change)
+//!   through the entry's [`ModelBuilder`] ([`ModelEntry::builder`]), which keeps what does
+//!   not depend on the options (for Persson's model the angular tables) and gives the
+//!   models a preparation from scratch would give, to the last bit.
 //! * **Uncertainties** (the linearised estimate, e.g. Press et al., *Numerical Recipes*,
 //!   3rd ed., §15.5): the Jacobian `J` at the solution by central differences in the
 //!   parameter's natural coordinate `w` (`ln x` for a positive parameter, `x` otherwise),
