@@ -11,7 +11,10 @@
 //! * the scenario runner gives the same table, byte for byte, on 1 and on 2 threads;
 //! * every option's value written into a scenario (and given as `--option KEY=VALUE` text)
 //!   reads back as the same value, and every such value prepares the model or is refused
-//!   with an error (never a panic).
+//!   with an error (never a panic);
+//! * an entry's builder (`ModelEntry::builder`, which keeps preparation between models of
+//!   different options) gives, option set after option set, the models its `build` gives,
+//!   to the last bit.
 
 use rubfric::friction::{
     Catalog, Conditions, ModelEntry, OptionKind, OptionSpec, OptionValue, Range,
@@ -280,6 +283,49 @@ fn every_option_round_trips_through_a_scenario_and_the_command_line() {
             }
         }
     }
+}
+
+#[test]
+fn a_builder_gives_the_models_of_a_preparation_from_scratch() {
+    let conditions = [
+        Conditions::new(1e-6, 293.15, 3e5),
+        Conditions::new(1e-2, 293.15, 3e5),
+        Conditions::new(1.0, 333.15, 1e6),
+    ];
+    let mut checked = 0;
+    for entry in every_entry().into_iter().filter(|e| e.builder.is_some()) {
+        let base = scenario_of(&entry, "");
+        let compound = base.load_compound().unwrap();
+        let surface = resolve_surface(&base.surface).unwrap();
+        // one builder for every option set, so that what it kept from the earlier ones is used
+        let builder = entry.builder(&compound, &surface);
+        let mut option_sets = vec![base.models[0].options.clone()];
+        for spec in entry.options {
+            for value in samples(spec) {
+                let mut options = base.models[0].options.clone();
+                options.set(spec.name, value);
+                option_sets.push(options);
+            }
+        }
+        for options in &option_sets {
+            let what = format!("{} with {options:?}", entry.name);
+            match (
+                (entry.build)(options, &compound, &surface),
+                builder.build(options),
+            ) {
+                (Ok(plain), Ok(kept)) => {
+                    for c in &conditions {
+                        let (a, b) = (plain.evaluate(c), kept.evaluate(c));
+                        assert_eq!(format!("{a:?}"), format!("{b:?}"), "{what} at {c:?}");
+                    }
+                    checked += 1;
+                }
+                (Err(a), Err(b)) => assert_eq!(a, b, "{what}"),
+                (a, b) => panic!("{what}: from scratch {:?}, builder {:?}", a.err(), b.err()),
+            }
+        }
+    }
+    assert!(checked > 10, "{checked} option sets prepared");
 }
 
 /// The example fragment cut after its `[models.NAME]` header (its options dropped).
