@@ -15,9 +15,11 @@
 //!   apart), one bounded below only is `x = lo + e^u`, above only `x = hi − e^u`, a free
 //!   one `x = x₀ u`. The bounds are the user's intersected with the option's own range
 //!   (a positive option is bounded below by 0).
-//! * **Jacobian** by forward differences in `u` during the iterations; the model is
-//!   prepared anew for each set of parameters (its options change), the columns in
-//!   parallel.
+//! * **Jacobian** by forward differences in `u` during the iterations, the columns in
+//!   parallel. The model is prepared for each set of parameters (its options change)
+//!   through the entry's [`ModelBuilder`] ([`ModelEntry::builder`]), which keeps what does
+//!   not depend on the options (for Persson's model the angular tables) and gives the
+//!   models a preparation from scratch would give, to the last bit.
 //! * **Uncertainties** (the linearised estimate, e.g. Press et al., *Numerical Recipes*,
 //!   3rd ed., §15.5): the Jacobian `J` at the solution by central differences in the
 //!   parameter's natural coordinate `w` (`ln x` for a positive parameter, `x` otherwise),
@@ -42,7 +44,8 @@
 
 use super::FitError;
 use crate::friction::{
-    Conditions, FrictionModel, ModelEntry, ModelOptions, OptionKind, OptionValue, Range, Sweep,
+    Conditions, FrictionModel, ModelBuilder, ModelEntry, ModelOptions, OptionKind, OptionValue,
+    Range, Sweep,
 };
 use crate::material::Compound;
 use crate::surface::input::Surface;
@@ -389,6 +392,8 @@ struct Setup<'a> {
     bounds: Vec<(f64, f64)>,
     /// Whether the natural coordinate is `ln x`.
     logarithmic: Vec<bool>,
+    /// Prepares the model for each set of parameters, keeping what does not depend on them.
+    builder: Box<dyn ModelBuilder + 'a>,
 }
 
 impl<'a> Setup<'a> {
@@ -491,6 +496,7 @@ impl<'a> Setup<'a> {
             transforms,
             bounds,
             logarithmic,
+            builder: entry.builder(problem.compound, problem.surface),
         })
     }
 
@@ -508,12 +514,10 @@ impl<'a> Setup<'a> {
         for (p, &v) in self.problem.parameters.iter().zip(x) {
             options.set(p.name.clone(), OptionValue::Number(v));
         }
-        (self.problem.entry.build)(&options, self.problem.compound, self.problem.surface).map_err(
-            |e| Failure {
-                point: None,
-                reason: e.to_string(),
-            },
-        )
+        self.builder.build(&options).map_err(|e| Failure {
+            point: None,
+            reason: e.to_string(),
+        })
     }
 
     /// μ at `conditions` with parameters `x`.
