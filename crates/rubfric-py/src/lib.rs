@@ -15,10 +15,21 @@ use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyBytes, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
-use rubfric::friction::{Catalog, CatalogError, Conditions, FrictionError};
+use pyo3::IntoPyObjectExt;
+use rubfric::fit::{
+    build_master_curve as build_master_curve_engine, fit_model, BuiltShift, FitError,
+    FreeParameter, FrictionObservation, ModelFitProblem, ParameterOutcome, ResidualForm, ShiftLaw,
+    SuperpositionOptions, VerticalShiftRule, DEFAULT_PHASE_TOLERANCE_DEG,
+};
+use rubfric::friction::{
+    Catalog, CatalogError, Conditions, FrictionError, OptionKind, OptionSpec, OptionValue,
+};
+use rubfric::io::calibrated::{compound_toml, fitted_toml, master_curve_csv, shift_table_csv};
 use rubfric::io::compound::{parse_compound_with, resolve_compound_with};
 use rubfric::io::files::{InputFile, InputFiles};
-use rubfric::material::{compound_warnings, Compound};
+use rubfric::io::friction_data::read_friction_data;
+use rubfric::io::sweeps::read_sweeps;
+use rubfric::material::{compound_warnings, Compound, PronyFitOptions};
 use rubfric::scenario::results::Cell;
 use rubfric::scenario::{
     parse_scenario, velocity_range, ChunkValues, Instance, Plan, PlanError, PlanSize, PointValues,
@@ -1157,6 +1168,427 @@ fn chunk_object(py: Python<'_>, chunk: &ChunkValues) -> PyResult<ChunkObject> {
     ))
 }
 
+// ---------------------------------------------------------------- calibration
+
+/// A dict from (key, value) pairs.
+fn dict_of<'py>(
+    py: Python<'py>,
+    items: Vec<(&str, Bound<'py, PyAny>)>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (k, v) in items {
+        d.set_item(k, v)?;
+    }
+    Ok(d)
+}
+
+fn any<'py, T: IntoPyObjectExt<'py>>(py: Python<'py>, value: T) -> PyResult<Bound<'py, PyAny>> {
+    value.into_bound_py_any(py)
+}
+
+fn array<'py>(py: Python<'py>, values: &[f64]) -> Bound<'py, PyAny> {
+    PyArray1::from_slice(py, values).into_any()
+}
+
+/// The master curve of isothermal sweeps (`rubfric material build`): `sweeps` the bytes
+/// of a sweeps table (a file's, or a DataFrame's CSV), `source` its name in messages,
+/// `out` the compound TOML the files are named after (the tables beside it). Returns a
+/// dict of the shifts, the law, the curve, the warnings, the files' text and the compound.
+#[pyfunction]
+#[pyo3(signature = (sweeps, source, reference_temperature, shift, vertical_shift, points_per_decade, phase_tolerance, smooth, poisson_ratio, name, out))]
+#[allow(clippy::too_many_arguments)]
+fn build_master_curve<'py>(
+    py: Python<'py>,
+    sweeps: Vec<u8>,
+    source: String,
+    reference_temperature: f64,
+    shift: &str,
+    vertical_shift: &str,
+    points_per_decade: usize,
+    phase_tolerance: f64,
+    smooth: bool,
+    poisson_ratio: f64,
+    name: Option<String>,
+    out: PathBuf,
+) -> PyResult<Bound<'py, PyDict>> {
+    let law = match shift {
+        "wlf" => ShiftLaw::Wlf,
+        "arrhenius" => ShiftLaw::Arrhenius,
+        "free" => ShiftLaw::Free,
+        other => {
+            return Err(bad_input(format!(
+                "shift: '{other}' is not one of wlf, arrhenius, free"
+            )))
+        }
+    };
+    let vertical = match vertical_shift {
+        "none" => VerticalShiftRule::None,
+        "density" => VerticalShiftRule::Density,
+        other => {
+            return Err(bad_input(format!(
+                "vertical_shift: '{other}' is not one of none, density"
+            )))
+        }
+    };
+    let options = SuperpositionOptions {
+        reference_temperature,
+        vertical,
+        points_per_decade,
+        phase_tolerance_deg: phase_tolerance,
+        smoothing: smooth.then(PronyFitOptions::default),
+    };
+    let file_name = |p: &Path| {
+        p.file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    };
+    let stem = out
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "compound".into());
+    let master_file = format!("{stem}.master.csv");
+    let shift_file = format!("{stem}.shift.csv");
+    let name = name.unwrap_or_else(|| stem.clone());
+    let source_file = file_name(Path::new(&source));
+    let (built, toml_text, master_csv, shift_csv) = py
+        .detach(|| {
+            let table =
+                read_sweeps(&sweeps, poisson_ratio).map_err(|e| format!("{source}: {e}"))?;
+            let built =
+                build_master_curve_engine(&table.sweeps, &options, law).map_err(|e| match e {
+                    FitError::BadParameter(m) => m,
+                    other => format!("{source}: {other}"),
+                })?;
+            let toml_text = compound_toml(
+                &built,
+                &name,
+                &source_file,
+                poisson_ratio,
+                &master_file,
+                &shift_file,
+            );
+            let master_csv = master_curve_csv(&built);
+            let shift_csv = (law == ShiftLaw::Free).then(|| shift_table_csv(&built));
+            Ok::<_, String>((built, toml_text, master_csv, shift_csv))
+        })
+        .map_err(bad_input)?;
+
+    // the compound, its tables served from their bytes (nothing is read from disk)
+    let base = out.parent().map(Path::to_path_buf).unwrap_or_default();
+    let mut files: FileState = vec![(
+        base.join(&master_file).display().to_string(),
+        Some(master_csv.clone().into_bytes()),
+    )];
+    if let Some(text) = &shift_csv {
+        files.push((
+            base.join(&shift_file).display().to_string(),
+            Some(text.clone().into_bytes()),
+        ));
+    }
+    let compound = PyCompound::load(
+        py,
+        CompoundState {
+            kind: "table".into(),
+            text: toml_text.clone(),
+            base: base.display().to_string(),
+            files,
+        },
+    )?;
+
+    let pairs = built
+        .shifts
+        .pairs
+        .iter()
+        .map(|p| {
+            dict_of(
+                py,
+                vec![
+                    ("lower_temperature_k", any(py, p.lower_temperature)?),
+                    ("upper_temperature_k", any(py, p.upper_temperature)?),
+                    ("log10_increment", any(py, p.log10_increment)?),
+                    ("standard_error", any(py, p.standard_error)?),
+                    ("rms_mismatch_decades", any(py, p.rms_mismatch)?),
+                ],
+            )
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let law_dict = match &built.law {
+        BuiltShift::Wlf(f) => dict_of(
+            py,
+            vec![
+                ("law", any(py, "wlf")?),
+                ("c1", any(py, f.wlf.c1)?),
+                ("c1_standard_error", any(py, f.c1_standard_error)?),
+                ("c2_k", any(py, f.wlf.c2)?),
+                ("c2_standard_error_k", any(py, f.c2_standard_error)?),
+                ("correlation", any(py, f.correlation)?),
+                ("reduced_chi_square", any(py, f.reduced_chi_square)?),
+                ("rms_residual_decades", any(py, f.rms_residual)?),
+            ],
+        )?,
+        BuiltShift::Arrhenius(f) => dict_of(
+            py,
+            vec![
+                ("law", any(py, "arrhenius")?),
+                (
+                    "activation_energy_j",
+                    any(py, f.arrhenius.activation_energy)?,
+                ),
+                (
+                    "activation_energy_standard_error_j",
+                    any(py, f.activation_energy_standard_error)?,
+                ),
+                ("reduced_chi_square", any(py, f.reduced_chi_square)?),
+                ("rms_residual_decades", any(py, f.rms_residual)?),
+            ],
+        )?,
+        BuiltShift::Free => dict_of(py, vec![("law", any(py, "free")?)])?,
+    };
+    let curve = &built.curve;
+    dict_of(
+        py,
+        vec![
+            ("reference_temperature_k", any(py, reference_temperature)?),
+            ("temperatures_k", array(py, &built.shifts.temperatures)),
+            ("log10_shift_factor", array(py, &built.log10_shift_factor)),
+            ("pairs", any(py, pairs)?),
+            ("shift", law_dict.into_any()),
+            ("angular_frequency_rad_per_s", array(py, &curve.omega)),
+            ("storage_modulus_pa", array(py, &curve.storage)),
+            ("loss_modulus_pa", array(py, &curve.loss)),
+            (
+                "smoothing_rms_relative_residual",
+                any(py, curve.smoothing_rms_residual)?,
+            ),
+            ("warnings", any(py, built.warnings.clone())?),
+            ("flagged_temperatures_k", any(py, built.flagged.clone())?),
+            ("compound_toml", any(py, toml_text)?),
+            ("master_csv", any(py, master_csv)?),
+            ("shift_csv", any(py, shift_csv)?),
+            ("master_file", any(py, master_file)?),
+            ("shift_file", any(py, shift_file)?),
+            ("compound", any(py, compound)?),
+        ],
+    )
+}
+
+/// A bound of `spec`: a number (SI) or a string with its unit where it has one.
+fn bound_value(spec: &OptionSpec, at: &str, value: &Bound<'_, PyAny>) -> PyResult<f64> {
+    if value.is_instance_of::<PyString>() {
+        let text: String = value.extract()?;
+        return match spec.kind {
+            // a bound may lie outside the option's range (it is cut to it): the kind only
+            OptionKind::Quantity(kind) => units::parse(&text, kind).map_err(|e| e.to_string()),
+            _ => text
+                .trim()
+                .parse::<f64>()
+                .map_err(|_| format!("'{text}' is not a number")),
+        }
+        .map_err(|e| bad_input(format!("{at}: {e}")));
+    }
+    if value.is_instance_of::<PyBool>() {
+        return Err(bad_input(format!("{at}: expected a number, got a bool")));
+    }
+    value
+        .extract::<f64>()
+        .map_err(|_| bad_input(format!("{at}: expected a number or a str with a unit")))
+}
+
+/// The value of a condition for every point: the table's column or the argument, exactly
+/// one of them.
+fn condition(
+    given: Option<f64>,
+    has_column: bool,
+    what: &str,
+    source: &str,
+) -> PyResult<Option<f64>> {
+    match (given, has_column) {
+        (Some(_), true) => Err(bad_input(format!(
+            "{what}: {source} has a {what} column; give one or the other"
+        ))),
+        (Some(x), false) => Ok(Some(x)),
+        (None, true) => Ok(None),
+        (None, false) => Err(bad_input(format!(
+            "{source}: the table has no {what} column; add one or give {what}="
+        ))),
+    }
+}
+
+/// `rubfric fit`: the free `parameters` of `model` (start values among `options`) fitted
+/// to the measured friction table `data` (bytes; `source` its name), with `bounds`
+/// (name, low, high). Returns a dict of the fit and the `--out` TOML's text.
+#[pyfunction]
+#[pyo3(signature = (model, compound, surface, data, source, parameters, bounds, temperature, pressure, residuals, options))]
+#[allow(clippy::too_many_arguments)]
+fn fit<'py>(
+    py: Python<'py>,
+    model: &str,
+    compound: &PyCompound,
+    surface: &PySurface,
+    data: Vec<u8>,
+    source: String,
+    parameters: Vec<String>,
+    bounds: Vec<(String, Bound<'py, PyAny>, Bound<'py, PyAny>)>,
+    temperature: Option<f64>,
+    pressure: Option<f64>,
+    residuals: &str,
+    options: &Bound<'py, PyDict>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let catalog = Catalog::product();
+    let entry = catalog.get(model).map_err(bad_input)?;
+    let form = match residuals {
+        "log" => ResidualForm::Log,
+        "linear" => ResidualForm::Linear,
+        other => {
+            return Err(bad_input(format!(
+                "residuals: '{other}' is not one of log, linear"
+            )))
+        }
+    };
+    let table = read_friction_data(&data).map_err(|e| bad_input(format!("{source}: {e}")))?;
+    let temperature = condition(temperature, table.has_temperature, "temperature", &source)?;
+    let pressure = condition(pressure, table.has_pressure, "pressure", &source)?;
+    let observations: Vec<FrictionObservation> = table
+        .points
+        .iter()
+        .map(|p| FrictionObservation {
+            conditions: Conditions {
+                velocity: p.velocity,
+                temperature: p.temperature.or(temperature).unwrap_or(f64::NAN),
+                pressure: p.pressure.or(pressure).unwrap_or(f64::NAN),
+                standstill_time: p.standstill_time,
+            },
+            mu: p.mu,
+        })
+        .collect();
+
+    let mut fixed = model_options(entry, options)?;
+    let mut free = Vec::new();
+    if parameters.is_empty() {
+        return Err(bad_input("parameters: name at least one option to fit"));
+    }
+    for name in &parameters {
+        let start = match (entry.option(name), fixed.get(name)) {
+            (Some(spec), None)
+                if matches!(spec.kind, OptionKind::Number | OptionKind::Quantity(_)) =>
+            {
+                return Err(bad_input(format!(
+                    "parameters: give the start value of {name} as the option {name}=VALUE{}",
+                    match spec.kind {
+                        OptionKind::Quantity(kind) =>
+                            format!(" (with a unit, e.g. \"... {}\")", kind.si_unit()),
+                        _ => String::new(),
+                    }
+                )))
+            }
+            (_, Some(OptionValue::Number(x))) => *x,
+            // unknown or not a number: the fit says which
+            _ => f64::NAN,
+        };
+        free.push(FreeParameter::new(name, start));
+    }
+    for (key, low, high) in &bounds {
+        let at = format!("bounds[{key}]");
+        let Some(p) = free.iter_mut().find(|p| &p.name == key) else {
+            return Err(bad_input(format!(
+                "{at}: '{key}' is not among the parameters ({})",
+                parameters.join(", ")
+            )));
+        };
+        let spec = entry.option(key).ok_or_else(|| {
+            bad_input(format!(
+                "{at}: model '{}' has no option '{key}'",
+                entry.name
+            ))
+        })?;
+        let (lo, hi) = (bound_value(spec, &at, low)?, bound_value(spec, &at, high)?);
+        if !(lo < hi) {
+            return Err(bad_input(format!(
+                "{at}: the bounds are inverted: low {lo:e} is not below high {hi:e}"
+            )));
+        }
+        *p = p.clone().within(lo, hi);
+    }
+    for p in &free {
+        fixed.remove(&p.name);
+    }
+
+    let (compound, surface) = (Arc::clone(&compound.compound), Arc::clone(&surface.surface));
+    let (result, text) = py.detach(|| {
+        let problem = ModelFitProblem {
+            entry,
+            fixed: &fixed,
+            compound: &compound,
+            surface: &surface,
+            data: &observations,
+            parameters: &free,
+            residuals: form,
+        };
+        let result = fit_model(&problem).map_err(|e| match e {
+            FitError::ModelFailure {
+                point: Some(k),
+                message,
+            } => ModelError::new_err(format!(
+                "{source}: line {}: {message}",
+                table.points[k].line
+            )),
+            FitError::ModelFailure {
+                point: None,
+                message,
+            } => ModelError::new_err(format!("{source}: {message}")),
+            FitError::BadParameter(m) => bad_input(format!("parameters: {m}")),
+            other => bad_input(format!("{source}: {other}")),
+        })?;
+        let text = fitted_toml(entry, &fixed, &result, &source);
+        Ok::<_, PyErr>((result, text))
+    })?;
+
+    let outcomes = result
+        .names
+        .iter()
+        .zip(&result.outcomes)
+        .map(|(name, outcome)| {
+            let unit = match entry.option(name).map(|s| s.kind) {
+                Some(OptionKind::Quantity(kind)) => kind.si_unit(),
+                _ => "",
+            };
+            let mut items = vec![("name", any(py, name.clone())?), ("unit", any(py, unit)?)];
+            match outcome {
+                ParameterOutcome::Estimated {
+                    value,
+                    standard_error,
+                    at_bound,
+                } => {
+                    items.push(("value", any(py, *value)?));
+                    items.push(("standard_error", any(py, *standard_error)?));
+                    items.push(("at_bound", any(py, *at_bound)?));
+                }
+                ParameterOutcome::NotIdentifiable { reason } => {
+                    items.push(("not_identifiable", any(py, reason.clone())?));
+                }
+            }
+            dict_of(py, items)
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    dict_of(
+        py,
+        vec![
+            ("model", any(py, entry.name)?),
+            ("parameters", any(py, outcomes)?),
+            ("values", array(py, &result.values)),
+            ("correlation", any(py, result.correlation.clone())?),
+            ("chi_square", any(py, result.chi_square)?),
+            ("degrees_of_freedom", any(py, result.degrees_of_freedom)?),
+            ("reduced_chi_square", any(py, result.reduced_chi_square)?),
+            ("rms_residual", any(py, result.rms_residual)?),
+            ("residuals", array(py, &result.residuals)),
+            ("fitted_mu", array(py, &result.fitted_mu)),
+            ("evaluations", any(py, result.evaluations)?),
+            ("fitted_toml", any(py, text)?),
+        ],
+    )
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ModelError", m.py().get_type::<ModelError>())?;
@@ -1169,6 +1601,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(read_scenario, m)?)?;
     m.add_class::<PyModel>()?;
     m.add_function(wrap_pyfunction!(models, m)?)?;
+    m.add_function(wrap_pyfunction!(build_master_curve, m)?)?;
+    m.add_function(wrap_pyfunction!(fit, m)?)?;
+    m.add("DEFAULT_PHASE_TOLERANCE_DEG", DEFAULT_PHASE_TOLERANCE_DEG)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

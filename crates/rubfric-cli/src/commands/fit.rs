@@ -18,6 +18,7 @@ use rubfric::fit::{
     ParameterOutcome, ResidualForm,
 };
 use rubfric::friction::{Catalog, Conditions, ModelEntry, OptionKind, OptionSpec, OptionValue};
+use rubfric::io::calibrated::fitted_toml;
 use rubfric::io::friction_data::{read_friction_data, MeasuredPoint};
 use rubfric::numerics::grid::logspace;
 use rubfric::scenario::{parse_scenario, ImageFormat};
@@ -323,115 +324,6 @@ pub fn run(args: FitArgs) -> CliResult<()> {
         print_summary(&args, entry, &fit, &data_name);
     }
     Ok(())
-}
-
-/// The `--out` file: the model's table with the fitted and fixed options, then the fit.
-fn fitted_toml(
-    entry: &ModelEntry,
-    fixed: &rubfric::friction::ModelOptions,
-    fit: &ModelFit,
-    data_name: &str,
-) -> String {
-    let spec = |name: &str| entry.option(name);
-    let value = |name: &str, x: f64| match spec(name) {
-        Some(s) => s.to_toml(&OptionValue::Number(x)),
-        None => toml::Value::Float(x),
-    };
-    let mut model = toml::Table::new();
-    for (name, v) in fixed.iter() {
-        if let Some(s) = spec(name) {
-            model.insert(name.to_string(), s.to_toml(v));
-        }
-    }
-    let mut errors = toml::Table::new();
-    let mut not_identifiable = toml::Table::new();
-    for (name, outcome) in fit.names.iter().zip(&fit.outcomes) {
-        match outcome {
-            ParameterOutcome::Estimated {
-                value: x,
-                standard_error,
-                ..
-            } => {
-                model.insert(name.clone(), value(name, *x));
-                errors.insert(name.clone(), value(name, *standard_error));
-            }
-            ParameterOutcome::NotIdentifiable { reason } => {
-                not_identifiable.insert(name.clone(), toml::Value::String(reason.clone()));
-            }
-        }
-    }
-    let mut correlation = toml::Table::new();
-    for (i, name) in fit.names.iter().enumerate() {
-        if fit.correlation[i][i].is_some() {
-            let row: Vec<toml::Value> = fit.correlation[i]
-                .iter()
-                .zip(&fit.names)
-                .filter_map(|(c, _)| c.map(toml::Value::Float))
-                .collect();
-            correlation.insert(name.clone(), toml::Value::Array(row));
-        }
-    }
-    let identified: Vec<toml::Value> = fit
-        .names
-        .iter()
-        .zip(&fit.outcomes)
-        .filter(|(_, o)| matches!(o, ParameterOutcome::Estimated { .. }))
-        .map(|(n, _)| toml::Value::String(n.clone()))
-        .collect();
-    let mut table = toml::Table::new();
-    table.insert("data".into(), toml::Value::String(data_name.to_string()));
-    table.insert(
-        "points".into(),
-        toml::Value::Integer(fit.residuals.len() as i64),
-    );
-    table.insert(
-        "residuals".into(),
-        toml::Value::String(match fit.form {
-            ResidualForm::Log => "log".into(),
-            ResidualForm::Linear => "linear".into(),
-        }),
-    );
-    table.insert(
-        "parameters".into(),
-        toml::Value::Array(
-            fit.names
-                .iter()
-                .map(|n| toml::Value::String(n.clone()))
-                .collect(),
-        ),
-    );
-    table.insert("chi_square".into(), toml::Value::Float(fit.chi_square));
-    table.insert(
-        "degrees_of_freedom".into(),
-        toml::Value::Integer(fit.degrees_of_freedom as i64),
-    );
-    table.insert(
-        "reduced_chi_square".into(),
-        toml::Value::Float(fit.reduced_chi_square),
-    );
-    table.insert("rms_residual".into(), toml::Value::Float(fit.rms_residual));
-    table.insert("standard_errors".into(), toml::Value::Table(errors));
-    table.insert("correlation_order".into(), toml::Value::Array(identified));
-    table.insert("correlation".into(), toml::Value::Table(correlation));
-    if !not_identifiable.is_empty() {
-        table.insert(
-            "not_identifiable".into(),
-            toml::Value::Table(not_identifiable),
-        );
-    }
-    // the model's table first (TOML writes the keys of one table in name order)
-    let mut models = toml::Table::new();
-    models.insert(entry.name.to_string(), toml::Value::Table(model));
-    let mut model_doc = toml::Table::new();
-    model_doc.insert("models".into(), toml::Value::Table(models));
-    let mut fit_doc = toml::Table::new();
-    fit_doc.insert("fit".into(), toml::Value::Table(table));
-    format!(
-        "# Written by `rubfric fit`: [models.{}] holds the fitted and the fixed options (a\n# scenario takes the table as it is); [fit] the fit: standard errors (linearised,\n# scaled by the reduced chi-square) and the correlation matrix in the order of\n# correlation_order.\n{}\n{}",
-        entry.name,
-        toml::to_string(&model_doc).unwrap_or_default(),
-        toml::to_string(&fit_doc).unwrap_or_default()
-    )
 }
 
 /// One panel per temperature, pressure and standstill time of the data: the points, and

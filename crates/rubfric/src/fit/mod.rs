@@ -4,6 +4,8 @@
 //!   time-temperature superposition (horizontal shifts `a_T` between neighbouring
 //!   temperatures, optional vertical `b_T = T/T_ref`), and the van Gurp-Palmen check of
 //!   whether superposition holds at all.
+//! * [`build`]: the whole construction of `rubfric material build` (check, shifts, law,
+//!   curve, warnings) in one call.
 //! * [`shift_fit`]: WLF and Arrhenius laws fitted to those shifts, with standard errors.
 //! * [`model_fit`]: the free parameters of a friction model of the catalog calibrated to
 //!   measured friction coefficients (Levenberg-Marquardt), with standard errors,
@@ -12,10 +14,12 @@
 //!
 //! Everything here returns values (results, warnings, errors); nothing prints.
 
+pub mod build;
 pub mod master_curve;
 pub mod model_fit;
 pub mod shift_fit;
 
+pub use build::{build_master_curve, BuiltShift, MasterCurveBuild, ShiftLaw};
 pub use master_curve::{
     check_van_gurp_palmen, pairwise_shifts, superpose, HorizontalShifts, IsothermalSweep,
     PairShift, PhaseAngleCheck, SuperposedCurve, SuperpositionOptions, VerticalShiftRule,

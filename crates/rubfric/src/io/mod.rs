@@ -2,6 +2,8 @@
 //!
 //! * [`dma`]: DMA tables (CSV/TSV master curves) with units in the header.
 //! * [`compound`]: compound TOML files.
+//! * [`calibrated`]: the files of `rubfric material build` and `rubfric fit` (a built
+//!   compound's TOML and tables, the fitted `[models.NAME]` table), as text.
 //! * [`sweeps`]: isothermal DMA frequency sweeps at several temperatures (the input of
 //!   master-curve construction, [`crate::fit`]).
 //! * [`friction_data`]: measured friction coefficients `μ(v, T[, p][, t_s])` (the input of
@@ -22,6 +24,7 @@
 //! path is added by the caller (the CLI), which knows it. Nothing here prints. (The
 //! topography readers, which also read sidecar files from disk, name the file themselves.)
 
+pub mod calibrated;
 pub mod compound;
 mod delimited;
 pub use delimited::csv_text;

@@ -1,23 +1,22 @@
 //! `rubfric material build SWEEPS.csv --reference-temperature 20C --out compound.toml`:
 //! a compound from isothermal DMA sweeps by time-temperature superposition.
 //!
-//! Writes the compound TOML and, beside it, the master curve as a DMA table
+//! The construction is [`rubfric::fit::build_master_curve`], the files'
+//! text [`rubfric::io::calibrated`]. Writes the compound TOML and, beside it, the master curve as a DMA table
 //! (`<stem>.master.csv`) and, for `--shift free`, the measured shift table
 //! (`<stem>.shift.csv`). Every file is written whole (`write_atomic`), the TOML last, and
 //! none replaces an existing file without `--force`.
 
-use crate::error::{fail, CliResult, Context};
+use crate::error::{fail, CliError, CliResult, Context};
 use crate::output::{json_number, write_atomic};
 use clap::{Args, ValueEnum};
 use rubfric::fit::{
-    check_van_gurp_palmen, fit_arrhenius, fit_wlf, pairwise_shifts, superpose,
-    SuperpositionOptions, VerticalShiftRule, DEFAULT_PHASE_TOLERANCE_DEG,
+    build_master_curve, BuiltShift, FitError, MasterCurveBuild, SuperpositionOptions,
+    VerticalShiftRule, DEFAULT_PHASE_TOLERANCE_DEG,
 };
-use rubfric::io::csv_text;
-use rubfric::io::dma::write_dma;
+use rubfric::io::calibrated::{compound_toml, master_curve_csv, shift_table_csv};
 use rubfric::io::sweeps::read_sweeps;
-use rubfric::material::{ComplexModulus, PronyFitOptions, ShiftFactor};
-use rubfric::numerics::interpolation::Pchip;
+use rubfric::material::PronyFitOptions;
 use rubfric::units::{self, Kind, ELECTRON_VOLT, ZERO_CELSIUS};
 use std::path::{Path, PathBuf};
 
@@ -81,18 +80,77 @@ pub enum VerticalArg {
     Density,
 }
 
-/// A TOML basic string (quoted and escaped).
-fn toml_string(s: &str) -> String {
-    toml::Value::String(s.to_string()).to_string()
+/// The stem of `path` (`compound` where it has none).
+fn stem(path: &Path) -> String {
+    path.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "compound".into())
+}
+
+/// The last component of `path` ("" where it has none).
+fn file_name(path: &Path) -> String {
+    path.file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default()
 }
 
 /// `<stem>.<suffix>` beside `out`.
 fn beside(out: &Path, suffix: &str) -> PathBuf {
-    let stem = out
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "compound".into());
-    out.with_file_name(format!("{stem}.{suffix}"))
+    out.with_file_name(format!("{}.{suffix}", stem(out)))
+}
+
+/// The shift law's report line and its JSON.
+fn law_report(built: &MasterCurveBuild, shift_path: &Path) -> (String, serde_json::Value) {
+    let reference = built.options.reference_temperature;
+    match &built.law {
+        BuiltShift::Wlf(f) => (
+            format!(
+                "WLF          C1 = {:.4} ± {:.4}, C2 = {:.3} ± {:.3} K at Tref = {:.2} C (correlation {:.3}, reduced chi-square {:.3}, rms residual {:.4} decades)",
+                f.wlf.c1, f.c1_standard_error, f.wlf.c2, f.c2_standard_error,
+                reference - ZERO_CELSIUS, f.correlation, f.reduced_chi_square, f.rms_residual
+            ),
+            serde_json::json!({
+                "law": "wlf",
+                "c1": json_number(f.wlf.c1),
+                "c1_standard_error": json_number(f.c1_standard_error),
+                "c2_k": json_number(f.wlf.c2),
+                "c2_standard_error_k": json_number(f.c2_standard_error),
+                "correlation": json_number(f.correlation),
+                "reduced_chi_square": json_number(f.reduced_chi_square),
+                "rms_residual_decades": json_number(f.rms_residual),
+            }),
+        ),
+        BuiltShift::Arrhenius(f) => {
+            let (e, s) = (
+                f.arrhenius.activation_energy,
+                f.activation_energy_standard_error,
+            );
+            (
+                format!(
+                    "Arrhenius    Ea = {:.4} ± {:.4} eV ({:.2} ± {:.2} kJ/mol) at Tref = {:.2} C (reduced chi-square {:.3}, rms residual {:.4} decades)",
+                    e / ELECTRON_VOLT, s / ELECTRON_VOLT,
+                    e * units::AVOGADRO / 1e3, s * units::AVOGADRO / 1e3,
+                    reference - ZERO_CELSIUS, f.reduced_chi_square, f.rms_residual
+                ),
+                serde_json::json!({
+                    "law": "arrhenius",
+                    "activation_energy_j": json_number(e),
+                    "activation_energy_standard_error_j": json_number(s),
+                    "reduced_chi_square": json_number(f.reduced_chi_square),
+                    "rms_residual_decades": json_number(f.rms_residual),
+                }),
+            )
+        }
+        BuiltShift::Free => (
+            format!(
+                "free shift   {} measured log10 aT, anchored at Tref = {:.2} C, in {}",
+                built.shifts.temperatures.len(),
+                reference - ZERO_CELSIUS,
+                shift_path.display()
+            ),
+            serde_json::json!({ "law": "free", "table": shift_path.display().to_string() }),
+        ),
+    }
 }
 
 pub fn build(args: BuildArgs) -> CliResult<()> {
@@ -122,7 +180,6 @@ pub fn build(args: BuildArgs) -> CliResult<()> {
 
     let bytes = std::fs::read(&args.sweeps).context(&sweeps_name)?;
     let table = read_sweeps(&bytes, args.poisson_ratio).context(&sweeps_name)?;
-    let sweeps = &table.sweeps;
     let options = SuperpositionOptions {
         reference_temperature: reference,
         vertical: match args.vertical_shift {
@@ -133,177 +190,36 @@ pub fn build(args: BuildArgs) -> CliResult<()> {
         phase_tolerance_deg: args.phase_tolerance,
         smoothing: args.smooth.then(PronyFitOptions::default),
     };
-    let (checks, flagged) = check_van_gurp_palmen(sweeps, &options).context(&sweeps_name)?;
-    let shifts = pairwise_shifts(sweeps, &options).context(&sweeps_name)?;
+    let law = match args.shift {
+        ShiftLaw::Wlf => rubfric::fit::ShiftLaw::Wlf,
+        ShiftLaw::Arrhenius => rubfric::fit::ShiftLaw::Arrhenius,
+        ShiftLaw::Free => rubfric::fit::ShiftLaw::Free,
+    };
+    let built = build_master_curve(&table.sweeps, &options, law).map_err(|e| match e {
+        FitError::BadParameter(m) => CliError(format!("--reference-temperature: {m}")),
+        other => CliError(format!("{sweeps_name}: {other}")),
+    })?;
+    let shifts = &built.shifts;
     let temperatures = &shifts.temperatures;
-
-    // The shifts applied to the data, the [shift] section and its report line.
-    let (applied, shift_toml, law_line, law_json): (Vec<f64>, String, String, serde_json::Value) =
-        match args.shift {
-            ShiftLaw::Wlf => {
-                let f = fit_wlf(&shifts.all_pairs, reference).context(&sweeps_name)?;
-                let applied = temperatures
-                    .iter()
-                    .map(|&t| f.wlf.log10_shift_factor(t))
-                    .collect::<Result<Vec<_>, _>>()
-                    .context(&sweeps_name)?;
-                (
-                    applied,
-                    format!(
-                        "wlf = {{ c1 = {}, c2 = \"{} K\" }}\n# standard errors: c1 ± {:.3e}, c2 ± {:.3e} K (correlation {:.3}); reduced chi-square {:.3}\n",
-                        f.wlf.c1, f.wlf.c2, f.c1_standard_error, f.c2_standard_error, f.correlation, f.reduced_chi_square
-                    ),
-                    format!(
-                        "WLF          C1 = {:.4} ± {:.4}, C2 = {:.3} ± {:.3} K at Tref = {:.2} C (correlation {:.3}, reduced chi-square {:.3}, rms residual {:.4} decades)",
-                        f.wlf.c1, f.c1_standard_error, f.wlf.c2, f.c2_standard_error,
-                        reference - ZERO_CELSIUS, f.correlation, f.reduced_chi_square, f.rms_residual
-                    ),
-                    serde_json::json!({
-                        "law": "wlf",
-                        "c1": json_number(f.wlf.c1),
-                        "c1_standard_error": json_number(f.c1_standard_error),
-                        "c2_k": json_number(f.wlf.c2),
-                        "c2_standard_error_k": json_number(f.c2_standard_error),
-                        "correlation": json_number(f.correlation),
-                        "reduced_chi_square": json_number(f.reduced_chi_square),
-                        "rms_residual_decades": json_number(f.rms_residual),
-                    }),
-                )
-            }
-            ShiftLaw::Arrhenius => {
-                let f = fit_arrhenius(&shifts.all_pairs, reference).context(&sweeps_name)?;
-                let applied = temperatures
-                    .iter()
-                    .map(|&t| f.arrhenius.log10_shift_factor(t))
-                    .collect::<Result<Vec<_>, _>>()
-                    .context(&sweeps_name)?;
-                let (e, s) = (
-                    f.arrhenius.activation_energy,
-                    f.activation_energy_standard_error,
-                );
-                (
-                    applied,
-                    format!(
-                        "arrhenius = {{ activation_energy = \"{e} J\" }}\n# {:.6} ± {:.3e} eV; reduced chi-square {:.3}\n",
-                        e / ELECTRON_VOLT, s / ELECTRON_VOLT, f.reduced_chi_square
-                    ),
-                    format!(
-                        "Arrhenius    Ea = {:.4} ± {:.4} eV ({:.2} ± {:.2} kJ/mol) at Tref = {:.2} C (reduced chi-square {:.3}, rms residual {:.4} decades)",
-                        e / ELECTRON_VOLT, s / ELECTRON_VOLT,
-                        e * units::AVOGADRO / 1e3, s * units::AVOGADRO / 1e3,
-                        reference - ZERO_CELSIUS, f.reduced_chi_square, f.rms_residual
-                    ),
-                    serde_json::json!({
-                        "law": "arrhenius",
-                        "activation_energy_j": json_number(e),
-                        "activation_energy_standard_error_j": json_number(s),
-                        "reduced_chi_square": json_number(f.reduced_chi_square),
-                        "rms_residual_decades": json_number(f.rms_residual),
-                    }),
-                )
-            }
-            ShiftLaw::Free => {
-                let (lo, hi) = (temperatures[0], temperatures[temperatures.len() - 1]);
-                if reference < lo || reference > hi {
-                    return fail(format!(
-                        "--reference-temperature: a free (tabulated) shift needs the reference inside the measured temperatures ({:.2} C to {:.2} C)",
-                        lo - ZERO_CELSIUS, hi - ZERO_CELSIUS
-                    ));
-                }
-                // anchor the chained shifts at T_ref by the same PCHIP the table is read with
-                let chain = Pchip::new(temperatures.clone(), shifts.chained.clone())
-                    .context(&sweeps_name)?;
-                let offset = chain.eval(reference);
-                let applied: Vec<f64> = shifts.chained.iter().map(|a| a - offset).collect();
-                let file = shift_path
-                    .file_name()
-                    .map(|n| n.to_string_lossy().into_owned())
-                    .unwrap_or_default();
-                (
-                    applied,
-                    format!("table = {}\n", toml_string(&file)),
-                    format!(
-                        "free shift   {} measured log10 aT, anchored at Tref = {:.2} C, in {}",
-                        temperatures.len(),
-                        reference - ZERO_CELSIUS,
-                        shift_path.display()
-                    ),
-                    serde_json::json!({ "law": "free", "table": shift_path.display().to_string() }),
-                )
-            }
-        };
-    let curve = superpose(sweeps, &applied, &options).context(&sweeps_name)?;
+    let applied = &built.log10_shift_factor;
+    let curve = &built.curve;
     let omega = &curve.omega;
-    let moduli: Vec<ComplexModulus> = curve
-        .storage
-        .iter()
-        .zip(&curve.loss)
-        .map(|(&s, &l)| ComplexModulus::new(s, l))
-        .collect();
-
-    // Warnings of the van Gurp-Palmen check.
-    let mut warnings = Vec::new();
-    for c in checks.iter().filter(|c| !c.passes) {
-        warnings.push(match c.rms_difference_deg {
-            Some(d) => format!(
-                "van Gurp-Palmen: the phase-angle branches at {:.2} C and {:.2} C differ by {d:.2} deg rms ({} points; tolerance {} deg): time-temperature superposition may not hold there",
-                c.lower_temperature - ZERO_CELSIUS, c.upper_temperature - ZERO_CELSIUS, c.compared, args.phase_tolerance
-            ),
-            None => format!(
-                "van Gurp-Palmen: the phase-angle branches at {:.2} C and {:.2} C do not overlap in |E*|: superposition between them is not checked",
-                c.lower_temperature - ZERO_CELSIUS, c.upper_temperature - ZERO_CELSIUS
-            ),
-        });
-    }
-    for t in &flagged {
-        warnings.push(format!(
-            "van Gurp-Palmen: the sweep at {:.2} C is off the branches of its neighbours; check it (or leave it out)",
-            t - ZERO_CELSIUS
-        ));
-    }
+    let warnings = &built.warnings;
+    let (law_line, law_json) = law_report(&built, &shift_path);
 
     // Files: the tables first, the TOML that names them last.
-    write_atomic(&master_path, write_dma(omega, &moduli).as_bytes())?;
+    write_atomic(&master_path, master_curve_csv(&built).as_bytes())?;
     if args.shift == ShiftLaw::Free {
-        let rows = temperatures
-            .iter()
-            .zip(&applied)
-            .map(|(t, a)| vec![format!("{t}"), format!("{a}")]);
-        let text = csv_text(
-            std::iter::once(vec!["temperature [K]".to_string(), "log10_aT".to_string()])
-                .chain(rows),
-        );
-        write_atomic(&shift_path, text.as_bytes())?;
+        write_atomic(&shift_path, shift_table_csv(&built).as_bytes())?;
     }
-    let name = args.name.clone().unwrap_or_else(|| {
-        args.out
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "compound".into())
-    });
-    let master_file = master_path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let description = format!(
-        "master curve built by rubfric material build from {} ({} temperatures, {:.2} C to {:.2} C; time-temperature superposition)",
-        args.sweeps.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
-        temperatures.len(),
-        temperatures[0] - ZERO_CELSIUS,
-        temperatures[temperatures.len() - 1] - ZERO_CELSIUS,
-    );
-    let toml_text = format!(
-        "# Written by `rubfric material build`.\nname = {}\ndescription = {}\npoisson_ratio = {}\n\n[modulus]\nreference_temperature = \"{} K\"\ntable = {}\n\n[shift]\n{}vertical = \"{}\"\n",
-        toml_string(&name),
-        toml_string(&description),
+    let name = args.name.clone().unwrap_or_else(|| stem(&args.out));
+    let toml_text = compound_toml(
+        &built,
+        &name,
+        &file_name(&args.sweeps),
         args.poisson_ratio,
-        reference,
-        toml_string(&master_file),
-        shift_toml,
-        match options.vertical {
-            VerticalShiftRule::None => "none",
-            VerticalShiftRule::Density => "entropic",
-        }
+        &file_name(&master_path),
+        &file_name(&shift_path),
     );
     write_atomic(&args.out, toml_text.as_bytes())?;
 
@@ -335,7 +251,7 @@ pub fn build(args: BuildArgs) -> CliResult<()> {
         println!("{v}");
         return Ok(());
     }
-    for w in &warnings {
+    for w in warnings {
         eprintln!("warning: {w}");
     }
     println!(
