@@ -1,15 +1,12 @@
 //! `rubfric`: rubber friction on rough surfaces, from the command line.
 //!
-//! Subcommands live in `commands/`, one module per group; each returns a [`CliResult`] and
+//! Subcommands live in the library's `commands/` (`lib.rs`), one module per group; each returns a [`CliResult`] and
 //! never prints errors itself: `main` prints one line to stderr and exits non-zero.
 
-mod commands;
-mod error;
-mod output;
-
 use clap::{Parser, Subcommand};
-use commands::run::Completion;
-use error::CliResult;
+use rubfric_cli::commands::run::Completion;
+use rubfric_cli::error::CliResult;
+use rubfric_cli::commands;
 use std::ffi::OsString;
 use std::process::ExitCode;
 

@@ -29,6 +29,7 @@ use rubfric::io::compound::{parse_compound_with, resolve_compound_with};
 use rubfric::io::files::{InputFile, InputFiles};
 use rubfric::io::friction_data::read_friction_data;
 use rubfric::io::sweeps::read_sweeps;
+use rubfric_cli::commands::run::{RunArgs, DEFAULT_MAX_POINTS};
 use rubfric::material::{compound_warnings, Compound, PronyFitOptions};
 use rubfric::scenario::results::Cell;
 use rubfric::scenario::{
@@ -1589,6 +1590,54 @@ fn fit<'py>(
     )
 }
 
+// ---------------------------------------------------------------- run directories
+
+/// `rubfric run --out OUT` (the CLI's own code, `rubfric_cli::commands::run`): the
+/// scenario file `scenario`, or scenario `text` read against `base`, run into the run
+/// directory `out` (results.csv, summary.json, plots, report, journal and manifest), with
+/// `--force`, `--resume` and `--strict` as the CLI has them. Returns (the CLI's closing
+/// lines, points without a result, the results table or None where a resumed run was
+/// complete).
+#[pyfunction]
+#[pyo3(signature = (scenario, text, base, out, threads, max_points, force, resume, strict))]
+#[allow(clippy::too_many_arguments)]
+fn run_directory(
+    py: Python<'_>,
+    scenario: Option<PathBuf>,
+    text: Option<String>,
+    base: PathBuf,
+    out: PathBuf,
+    threads: Option<usize>,
+    max_points: u64,
+    force: bool,
+    resume: bool,
+    strict: bool,
+) -> PyResult<(Vec<String>, usize, Option<TableObject>)> {
+    if force && resume {
+        return Err(bad_input("force and resume: give one or the other"));
+    }
+    let args = RunArgs {
+        scenario,
+        out: Some(out),
+        threads,
+        max_points,
+        resume,
+        force,
+        print_example: false,
+        strict,
+        scenario_text: text.map(|t| (t, base)),
+    };
+    let report = py
+        .detach(|| rubfric_cli::commands::run::run_directory(&args))
+        .map_err(|e| bad_input(e.0))?;
+    let table = report
+        .table
+        .as_ref()
+        .map(|t| table_object(py, t))
+        .transpose()?;
+    Ok((report.lines, report.failed_points, table))
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ModelError", m.py().get_type::<ModelError>())?;
@@ -1603,6 +1652,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(models, m)?)?;
     m.add_function(wrap_pyfunction!(build_master_curve, m)?)?;
     m.add_function(wrap_pyfunction!(fit, m)?)?;
+    m.add_function(wrap_pyfunction!(run_directory, m)?)?;
+    m.add("DEFAULT_MAX_POINTS", DEFAULT_MAX_POINTS)?;
     m.add("DEFAULT_PHASE_TOLERANCE_DEG", DEFAULT_PHASE_TOLERANCE_DEG)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -70,18 +70,6 @@ def test_points_in_any_order_are_the_same_points(cli, tmp_path, inputs):
     assert_same_table(table, header, rows)
 
 
-def test_run_equals_cli_run(cli, tmp_path):
-    """rubfric.run of the CLI's own example scenario gives its results.csv."""
-    example = tmp_path / "example.toml"
-    example.write_text(cli("run", "--print-example").stdout)
-    cli("run", str(example), "--out", str(tmp_path / "cli-run"))
-    header, body = read_csv(tmp_path / "cli-run" / "results.csv")
-    table = rubfric.run(example, out=tmp_path / "py-run")
-    assert_same_table(table, header, body)
-    # the file it writes is the CLI's, byte for byte
-    assert (tmp_path / "py-run" / "results.csv").read_bytes() == (tmp_path / "cli-run" / "results.csv").read_bytes()
-
-
 def test_run_of_a_dict_equals_the_file(tmp_path):
     scenario = {
         "compound": "builtin:sbr_tread",

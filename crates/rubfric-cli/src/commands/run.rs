@@ -82,6 +82,37 @@ pub struct RunArgs {
     /// Stop at the first point a model cannot give (default: give it a status and go on).
     #[arg(long)]
     pub strict: bool,
+    /// Scenario text and the directory its relative paths are read from, in place of a
+    /// file (the Python package's scenarios given as dicts; not a command-line flag). The
+    /// manifest records it as `python-scenario`.
+    #[arg(skip)]
+    pub scenario_text: Option<(String, PathBuf)>,
+}
+
+/// What [`run_directory`] did.
+#[derive(Debug)]
+pub struct RunReport {
+    /// The lines `rubfric run` prints at the end (where the outputs are, peaks, failures).
+    pub lines: Vec<String>,
+    /// Points a model could not give (they have a status in `results.csv`).
+    pub failed_points: usize,
+    /// The results table written as `results.csv`; `None` where a `--resume` found the
+    /// run complete and wrote nothing.
+    pub table: Option<ResultsTable>,
+}
+
+/// `rubfric run` without a terminal: no progress bar, no Ctrl-C handler, nothing printed
+/// but the compound's warnings (stderr, as the CLI prints them). The run directory is the
+/// one `rubfric run --out` writes, by the same code (the Python package's `rubfric.run`
+/// with `out`).
+pub fn run_directory(args: &RunArgs) -> CliResult<RunReport> {
+    let cancel = AtomicBool::new(false);
+    let outcome = execute(args, &Catalog::product(), &cancel, &Hooks::default())?;
+    Ok(RunReport {
+        lines: outcome.lines,
+        failed_points: outcome.failed_points,
+        table: outcome.table,
+    })
 }
 
 /// Test hooks: progress display and an interruption after N chunks.
@@ -102,6 +133,8 @@ pub(crate) struct Outcome {
     pub lines: Vec<String>,
     /// Points a model could not give (they have a status in `results.csv`).
     pub failed_points: usize,
+    /// The table written as `results.csv` (`None`: nothing was written).
+    pub table: Option<ResultsTable>,
 }
 
 pub fn run(args: RunArgs) -> CliResult<Completion> {
@@ -204,6 +237,7 @@ pub(crate) fn execute(
             return Ok(Outcome {
                 lines: vec![line],
                 failed_points: 0,
+                table: None,
             })
         }
     };
@@ -239,6 +273,7 @@ pub(crate) fn execute(
     Ok(Outcome {
         lines: console_lines(&run_dir.dir, &scenario, &source, &plan, &written),
         failed_points: written.failures.len(),
+        table: Some(written.table),
     })
 }
 
@@ -306,6 +341,14 @@ fn scenario_source(args: &RunArgs) -> CliResult<Source> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from(DEFAULT_OUT));
+    if let Some((text, base)) = &args.scenario_text {
+        return Ok(Source {
+            text: text.clone(),
+            base: base.clone(),
+            name: "scenario".into(),
+            id: "python-scenario".into(),
+        });
+    }
     match &args.scenario {
         Some(path) => source_from_path(path),
         None if args.resume => match Journal::new(&default_dir).manifest()? {
@@ -655,6 +698,7 @@ fn compute(
 
 /// What the outputs step wrote, for the console.
 struct Written {
+    table: ResultsTable,
     failures: Vec<Failure>,
     peaks: Vec<rubfric::scenario::Peak>,
     /// Number of figures (each in every format of `[output] formats`).
@@ -680,10 +724,8 @@ fn write_outputs(
     std::fs::create_dir_all(dir).context(dir.display())?;
     let failures = failure_list(plan, values);
     let mut files = Vec::new();
-    write_atomic(
-        &dir.join("results.csv"),
-        ResultsTable::new(plan, values).to_csv().as_bytes(),
-    )?;
+    let table = ResultsTable::new(plan, values);
+    write_atomic(&dir.join("results.csv"), table.to_csv().as_bytes())?;
     files.push("results.csv".to_string());
     let figures = plots::figures(plan, &scenario.output.plots);
     let mut report_figures = Vec::new();
@@ -743,6 +785,7 @@ fn write_outputs(
     write_atomic(&dir.join("summary.json"), summary_text.as_bytes())?;
     install(run_dir, plan, source, &files)?;
     Ok(Written {
+        table,
         failures,
         peaks: peak_list,
         figures: figures.len(),
@@ -1205,6 +1248,7 @@ q1 = ["1e5 1/m", "1e7 1/m"]
             force: false,
             strict: false,
             print_example: false,
+            scenario_text: None,
         }
     }
 

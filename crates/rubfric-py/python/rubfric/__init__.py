@@ -49,6 +49,10 @@ __all__ = [
     "run",
     "models",
     "quantity",
+    "build_master_curve",
+    "MasterCurve",
+    "fit",
+    "Fit",
 ]
 __version__: str = _native.__version__
 
@@ -432,24 +436,313 @@ def plan(scenario: Any, threads: Optional[int] = None):
 
 
 def run(scenario: Any, out: Optional[Union[str, os.PathLike]] = None, threads: Optional[int] = None,
-        *, as_arrays: bool = False):
+        *, force: bool = False, resume: bool = False, strict: bool = False,
+        max_points: Optional[int] = None, as_arrays: bool = False):
     """Runs a scenario (a TOML file or a dict with its keys) as ``rubfric run`` does and
-    returns its results table (the columns of ``results.csv``). With ``out``, writes
-    ``out/results.csv`` (the CLI's writer; plots and the report are the CLI's)."""
-    prepared = plan(scenario, threads)
-    chunks = prepared.evaluate(list(range(prepared.chunk_count)), threads)
+    returns its results table (the columns of ``results.csv``).
+
+    With ``out``, writes the run directory ``rubfric run --out OUT`` writes, by the CLI's
+    own code: ``results.csv``, ``summary.json``, the plots and ``index.html`` the scenario's
+    ``[output]`` asks for, and the journal and manifest; ``force=True`` replaces the outputs
+    of an earlier run there (only the files it wrote; a folder that never held a run is
+    refused), ``resume=True`` continues an interrupted run, ``strict=True`` stops at the
+    first point a model cannot give (as ``--force``, ``--resume``, ``--strict``).
+    ``max_points`` is ``--max-points``. Example::
+
+        table = rubfric.run("scenario.toml", out="run1")   # run1/results.csv, summary.json, ...
+    """
+    if out is None:
+        if force or resume:
+            raise ValueError("force and resume need a run directory (out=...)")
+        prepared = plan(scenario, threads)
+        chunks = prepared.evaluate(list(range(prepared.chunk_count)), threads)
+        return _table(*prepared.table(chunks), as_arrays)
+    limit = _native.DEFAULT_MAX_POINTS if max_points is None else int(max_points)
+    if isinstance(scenario, dict):
+        path, text, base = None, _native.toml_text(scenario), os.getcwd()
+    elif isinstance(scenario, (str, os.PathLike)):
+        path, text, base = os.fspath(scenario), None, ""
+    else:
+        raise ValueError(f"scenario: expected a path or a dict, got {type(scenario).__name__}")
+    _lines, _failed, table = _native.run_directory(path, text, base, os.fspath(out), threads, limit,
+                                                   bool(force), bool(resume), bool(strict))
+    if table is None:  # a resumed run that was complete: its results, computed again
+        return run(scenario, None, threads, as_arrays=as_arrays)
+    return _table(*table, as_arrays)
+
+
+# ---------------------------------------------------------------- calibration
+
+
+def _csv_of(table: Any, what: str) -> bytes:
+    """The CSV bytes the engine's reader takes, from a DataFrame or a dict of columns
+    (header = the column names, units as in the CLI's headers, e.g. ``"T [C]"``); numbers
+    in Python's shortest round-trip form, so the engine reads the same doubles."""
+    if hasattr(table, "to_csv") and hasattr(table, "columns"):
+        columns = {str(c): np.asarray(table[c]) for c in table.columns}
+    elif isinstance(table, dict):
+        columns = {str(k): np.asarray(v) for k, v in table.items()}
+    else:
+        raise ValueError(f"{what}: expected a path, a pandas.DataFrame or a dict of columns, "
+                         f"got {type(table).__name__}")
+    if not columns:
+        raise ValueError(f"{what}: the table has no columns")
+    lengths = {len(np.atleast_1d(v)) for v in columns.values()}
+    if len(lengths) != 1:
+        raise ValueError(f"{what}: the columns differ in length")
+    for name in columns:
+        if any(ch in name for ch in ',"\n\r'):
+            raise ValueError(f"{what}: column name {name!r} holds a comma, quote or line break")
+
+    def cell(x: Any) -> str:
+        if isinstance(x, (float, np.floating)):
+            return repr(float(x)) if np.isfinite(x) else str(float(x))
+        text = str(x)
+        if any(ch in text for ch in ',"\n\r'):
+            raise ValueError(f"{what}: cell {text!r} holds a comma, quote or line break")
+        return text
+
+    lines = [",".join(columns)]
+    cols = [np.atleast_1d(v) for v in columns.values()]
+    for i in range(lengths.pop()):
+        lines.append(",".join(cell(c[i]) for c in cols))
+    return ("\n".join(lines) + "\n").encode("utf-8")
+
+
+def _table_input(table: Any, what: str) -> Tuple[bytes, str]:
+    """(bytes, name in messages) of a table given as a path, a DataFrame or a dict."""
+    if isinstance(table, (str, os.PathLike)):
+        path = os.fspath(table)
+        try:
+            with open(path, "rb") as f:
+                return f.read(), path
+        except OSError as e:
+            raise ValueError(f"{path}: {e.strerror or e}") from None
+    return _csv_of(table, what), f"{what} table"
+
+
+def _write_files(files: Sequence[Tuple[str, str]], force: bool) -> None:
+    """Writes (path, text) pairs in order, each whole (a temporary file renamed), none
+    over an existing file unless ``force`` (all checked before the first is written)."""
+    if not force:
+        for path, _ in files:
+            if os.path.exists(path):
+                raise ValueError(f"{path}: exists; use force=True to replace it (or choose another out)")
+    for path, text in files:
+        tmp = os.path.join(os.path.dirname(path) or ".", f".{os.path.basename(path)}.{os.getpid()}.tmp")
+        try:
+            with open(tmp, "w", encoding="utf-8", newline="") as f:
+                f.write(text)
+            os.replace(tmp, path)
+        except OSError as e:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+            raise ValueError(f"{path}: {e.strerror or e}") from None
+
+
+class MasterCurve:
+    """A master curve built by :func:`build_master_curve` (``rubfric material build``).
+
+    Attributes: ``compound`` (a :class:`Compound`, usable by :func:`friction` at once),
+    ``reference_temperature`` (K), ``temperatures`` (K) and ``log10_shift_factor`` (the
+    ``log10 aT`` applied to each sweep), ``pairs`` (the measured shift between neighbouring
+    temperatures: ``log10_increment``, ``standard_error``, ``rms_mismatch_decades``),
+    ``shift`` (the fitted law: ``{"law": "wlf", "c1", "c1_standard_error", "c2_k",
+    "c2_standard_error_k", "correlation", ...}``, ``{"law": "arrhenius",
+    "activation_energy_j", "activation_energy_standard_error_j", ...}`` or ``{"law":
+    "free"}``), ``angular_frequency`` (rad/s), ``storage_modulus`` and ``loss_modulus``
+    (Pa) of the curve at the reference temperature, ``warnings`` (van Gurp-Palmen: where
+    superposition may not hold), ``flagged_temperatures`` (K), and the files the CLI
+    writes: ``compound_toml``, ``master_csv``, ``shift_csv`` (free shift only; else None)
+    under the names ``master_file`` / ``shift_file`` beside the TOML.
+    """
+
+    def __init__(self, result: Dict[str, Any]) -> None:
+        self.compound: Compound = Compound._from_native(result["compound"])
+        self.reference_temperature: float = result["reference_temperature_k"]
+        self.temperatures: np.ndarray = result["temperatures_k"]
+        self.log10_shift_factor: np.ndarray = result["log10_shift_factor"]
+        self.pairs: list = result["pairs"]
+        self.shift: Dict[str, Any] = result["shift"]
+        self.angular_frequency: np.ndarray = result["angular_frequency_rad_per_s"]
+        self.storage_modulus: np.ndarray = result["storage_modulus_pa"]
+        self.loss_modulus: np.ndarray = result["loss_modulus_pa"]
+        self.smoothing_rms_relative_residual: Optional[float] = result["smoothing_rms_relative_residual"]
+        self.warnings: list = result["warnings"]
+        self.flagged_temperatures: list = result["flagged_temperatures_k"]
+        self.compound_toml: str = result["compound_toml"]
+        self.master_csv: str = result["master_csv"]
+        self.shift_csv: Optional[str] = result["shift_csv"]
+        self.master_file: str = result["master_file"]
+        self.shift_file: str = result["shift_file"]
+
+    def __repr__(self) -> str:
+        return (f"MasterCurve({self.compound.name!r}, {len(self.temperatures)} temperatures, "
+                f"shift {self.shift['law']})")
+
+
+def build_master_curve(
+    sweeps: Any,
+    reference_temperature: Union[str, float],
+    *,
+    shift: str = "wlf",
+    vertical_shift: str = "none",
+    points_per_decade: int = 10,
+    phase_tolerance: Optional[float] = None,
+    smooth: bool = False,
+    poisson_ratio: float = 0.5,
+    name: Optional[str] = None,
+    out: Optional[Union[str, os.PathLike]] = None,
+    force: bool = False,
+) -> MasterCurve:
+    """A compound from isothermal DMA sweeps by time-temperature superposition, as
+    ``rubfric material build SWEEPS --reference-temperature T --out OUT`` builds it.
+
+    ``sweeps``: a sweeps file (CSV with temperature, frequency and modulus columns, units
+    in the header), or a ``pandas.DataFrame`` / dict of arrays with such columns (e.g.
+    ``temperature_k, frequency_hz, storage_modulus_pa, loss_modulus_pa``, or ``"T [C]"``,
+    ``"E' [MPa]"``, tan δ, shear moduli). ``reference_temperature``: K or a string with
+    unit (``"20 C"``). ``shift``: ``"wlf"``, ``"arrhenius"`` or ``"free"`` (the measured
+    shifts as a table); ``vertical_shift``: ``"none"`` or ``"density"`` (b_T = T/T_ref).
+    ``phase_tolerance`` (degrees, default the CLI's) sets the van Gurp-Palmen check.
+    With ``out`` (the compound TOML's path), writes the files the CLI writes (the tables
+    beside it, the TOML last; an existing file is replaced only with ``force=True``).
+
+    Example::
+
+        mc = rubfric.build_master_curve("sweeps.csv", "20 C", shift="wlf")
+        print(mc.shift["c1"], "±", mc.shift["c1_standard_error"])
+        table = rubfric.friction("persson", mc.compound, road, velocity="1e-6:10:36",
+                                 temperature="20 C", pressure="0.3 MPa")
+
+    Bad input raises ``ValueError`` with the engine's message (file, line, column).
+    """
+    data, source = _table_input(sweeps, "sweeps")
+    if isinstance(reference_temperature, str):
+        reference = _native.quantity(reference_temperature, "temperature", "reference_temperature")
+    else:
+        reference = float(reference_temperature)
+    tolerance = _native.DEFAULT_PHASE_TOLERANCE_DEG if phase_tolerance is None else float(phase_tolerance)
+    if isinstance(points_per_decade, bool) or not isinstance(points_per_decade, (int, np.integer)) \
+            or points_per_decade < 0:
+        raise ValueError("points_per_decade: give a whole number between 1 and 1000")
+    target = os.fspath(out) if out is not None else "compound.toml"
+    result = MasterCurve(_native.build_master_curve(
+        data, source, reference, shift, vertical_shift, int(points_per_decade), tolerance,
+        bool(smooth), float(poisson_ratio), name, target,
+    ))
     if out is not None:
-        write_results(prepared, chunks, out)
-    return _table(*prepared.table(chunks), as_arrays)
+        folder = os.path.dirname(target)
+        files = [(os.path.join(folder, result.master_file), result.master_csv)]
+        if result.shift_csv is not None:
+            files.append((os.path.join(folder, result.shift_file), result.shift_csv))
+        files.append((target, result.compound_toml))
+        _write_files(files, force)
+    return result
 
 
-def write_results(prepared, chunks, out: Union[str, os.PathLike]) -> str:
-    """Writes ``results.csv`` of computed chunks into directory ``out``; returns its path."""
-    os.makedirs(out, exist_ok=True)
-    path = os.path.join(os.fspath(out), "results.csv")
-    with open(path, "w", encoding="utf-8", newline="") as f:
-        f.write(prepared.csv(chunks))
-    return path
+class Fit:
+    """A model fitted by :func:`fit` (``rubfric fit``).
+
+    Attributes: ``model``; ``parameters`` (one dict per fitted option: ``name``, ``unit``
+    (SI), and ``value``, ``standard_error``, ``at_bound``, or ``not_identifiable`` with the
+    reason); ``values`` (name -> value in SI, identifiable parameters only);
+    ``standard_errors`` (name -> standard error); ``not_identifiable`` (name -> reason: a
+    direction the data do not determine gets no number); ``correlation`` (matrix in the
+    order of ``names``, None in the rows and columns of parameters not identified);
+    ``chi_square``, ``degrees_of_freedom``, ``reduced_chi_square``, ``rms_residual``,
+    ``residuals`` and ``fitted_mu`` (per measured point), ``evaluations``; and
+    ``fitted_toml``, the text ``rubfric fit --out`` writes (``[models.NAME]`` a scenario
+    takes as it is, ``[fit]`` with the statistics).
+    """
+
+    def __init__(self, result: Dict[str, Any]) -> None:
+        self.model: str = result["model"]
+        self.parameters: list = result["parameters"]
+        self.names: list = [p["name"] for p in self.parameters]
+        self.values: Dict[str, float] = {p["name"]: p["value"] for p in self.parameters if "value" in p}
+        self.standard_errors: Dict[str, float] = {
+            p["name"]: p["standard_error"] for p in self.parameters if "value" in p
+        }
+        self.not_identifiable: Dict[str, str] = {
+            p["name"]: p["not_identifiable"] for p in self.parameters if "not_identifiable" in p
+        }
+        self.correlation: list = result["correlation"]
+        self.chi_square: float = result["chi_square"]
+        self.degrees_of_freedom: int = result["degrees_of_freedom"]
+        self.reduced_chi_square: float = result["reduced_chi_square"]
+        self.rms_residual: float = result["rms_residual"]
+        self.residuals: np.ndarray = result["residuals"]
+        self.fitted_mu: np.ndarray = result["fitted_mu"]
+        self.evaluations: int = result["evaluations"]
+        self.fitted_toml: str = result["fitted_toml"]
+
+    def __repr__(self) -> str:
+        return f"Fit({self.model!r}, {self.values!r}, not identifiable {list(self.not_identifiable)!r})"
+
+
+def fit(
+    model: str,
+    compound: Compound,
+    surface: Surface,
+    data: Any,
+    parameters: Union[str, Sequence[str]],
+    *,
+    bounds: Optional[Dict[str, Tuple[Any, Any]]] = None,
+    temperature: Any = None,
+    pressure: Any = None,
+    residuals: str = "log",
+    out: Optional[Union[str, os.PathLike]] = None,
+    force: bool = False,
+    **options: Any,
+) -> Fit:
+    """The named ``parameters`` of ``model`` calibrated to measured friction by
+    Levenberg-Marquardt, as ``rubfric fit`` does.
+
+    ``data``: a file, ``pandas.DataFrame`` or dict of arrays with the columns of
+    ``rubfric friction`` (``velocity_m_per_s``, ``mu``, optionally ``temperature_k``,
+    ``pressure_pa``, ``standstill_time_s``; other unit headers such as ``"v [mm/s]"``
+    accepted). ``temperature``/``pressure`` (SI or strings with units) stand for a column
+    the table does not have. Start values of the parameters and the fixed options go in
+    ``**options`` as in :func:`friction` (``q1="1e5 1/m"``); ``bounds`` maps a parameter
+    to ``(low, high)`` (SI numbers or strings with units). ``residuals``: ``"log"`` or
+    ``"linear"``. With ``out``, writes the ``fitted.toml`` the CLI writes.
+
+    Example::
+
+        f = rubfric.fit("kluppel-heinrich", compound, road, "mu.csv", ["b", "s"],
+                        b=60, s=1.05, bounds={"s": (1.0, 2.0)})
+        print(f.values, f.standard_errors, f.not_identifiable)
+
+    Bad input raises ``ValueError`` naming the file, line or parameter; a model that
+    cannot give a result at a measured point raises :class:`ModelError`.
+    """
+    _check_model_objects(compound, surface)
+    source_bytes, source = _table_input(data, "data")
+    names = [p.strip() for p in parameters.split(",")] if isinstance(parameters, str) else list(parameters)
+    for n in names:
+        if not isinstance(n, str) or not n.strip():
+            raise ValueError(f"parameters: expected option names, got {n!r}")
+    bound_list = []
+    for key, pair in (bounds or {}).items():
+        if not isinstance(pair, (tuple, list)) or len(pair) != 2:
+            raise ValueError(f"bounds[{key}]: expected (low, high), got {pair!r}")
+        bound_list.append((str(key), pair[0], pair[1]))
+
+    def condition(value: Any, kind: str) -> Optional[float]:
+        if value is None:
+            return None
+        if isinstance(value, str):
+            return _native.quantity(value, kind, kind)
+        return float(value)
+
+    result = Fit(_native.fit(
+        model, compound._native, surface._native, source_bytes, source, names, bound_list,
+        condition(temperature, "temperature"), condition(pressure, "pressure"), residuals, options,
+    ))
+    if out is not None:
+        _write_files([(os.fspath(out), result.fitted_toml)], force)
+    return result
 
 
 def models() -> list:

@@ -118,7 +118,81 @@ def run(
     out: Optional[_Path] = ...,
     threads: Optional[int] = ...,
     *,
+    force: bool = ...,
+    resume: bool = ...,
+    strict: bool = ...,
+    max_points: Optional[int] = ...,
     as_arrays: bool = ...,
-) -> Any: ...
-def write_results(prepared: Any, chunks: Any, out: _Path) -> str: ...
+) -> Any: ...  # pandas.DataFrame, or Dict[str, np.ndarray] with as_arrays=True
+
+# a table: a path, a pandas.DataFrame or a dict of columns (header names with units as in
+# the CLI's files)
+_Table = Union[_Path, Any, Dict[str, npt.ArrayLike]]
+
+class MasterCurve:
+    compound: Compound
+    reference_temperature: float
+    temperatures: npt.NDArray[np.float64]
+    log10_shift_factor: npt.NDArray[np.float64]
+    pairs: List[Dict[str, float]]
+    shift: Dict[str, Any]
+    angular_frequency: npt.NDArray[np.float64]
+    storage_modulus: npt.NDArray[np.float64]
+    loss_modulus: npt.NDArray[np.float64]
+    smoothing_rms_relative_residual: Optional[float]
+    warnings: List[str]
+    flagged_temperatures: List[float]
+    compound_toml: str
+    master_csv: str
+    shift_csv: Optional[str]
+    master_file: str
+    shift_file: str
+
+def build_master_curve(
+    sweeps: _Table,
+    reference_temperature: Union[str, float],
+    *,
+    shift: str = ...,  # "wlf", "arrhenius", "free"
+    vertical_shift: str = ...,  # "none", "density"
+    points_per_decade: int = ...,
+    phase_tolerance: Optional[float] = ...,
+    smooth: bool = ...,
+    poisson_ratio: float = ...,
+    name: Optional[str] = ...,
+    out: Optional[_Path] = ...,
+    force: bool = ...,
+) -> MasterCurve: ...
+
+class Fit:
+    model: str
+    parameters: List[Dict[str, Any]]
+    names: List[str]
+    values: Dict[str, float]
+    standard_errors: Dict[str, float]
+    not_identifiable: Dict[str, str]
+    correlation: List[List[Optional[float]]]
+    chi_square: float
+    degrees_of_freedom: int
+    reduced_chi_square: float
+    rms_residual: float
+    residuals: npt.NDArray[np.float64]
+    fitted_mu: npt.NDArray[np.float64]
+    evaluations: int
+    fitted_toml: str
+
+def fit(
+    model: str,
+    compound: Compound,
+    surface: Surface,
+    data: _Table,
+    parameters: Union[str, List[str]],
+    *,
+    bounds: Optional[Dict[str, Tuple[Union[float, str], Union[float, str]]]] = ...,
+    temperature: Union[float, str, None] = ...,
+    pressure: Union[float, str, None] = ...,
+    residuals: str = ...,  # "log", "linear"
+    out: Optional[_Path] = ...,
+    force: bool = ...,
+    **options: Union[str, bool, int, float],
+) -> Fit: ...
 def models() -> List[Dict[str, Any]]: ...
