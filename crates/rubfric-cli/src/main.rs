@@ -4,9 +4,9 @@
 //! never prints errors itself: `main` prints one line to stderr and exits non-zero.
 
 use clap::{Parser, Subcommand};
+use rubfric_cli::commands;
 use rubfric_cli::commands::run::Completion;
 use rubfric_cli::error::CliResult;
-use rubfric_cli::commands;
 use std::ffi::OsString;
 use std::process::ExitCode;
 

@@ -29,7 +29,6 @@ use rubfric::io::compound::{parse_compound_with, resolve_compound_with};
 use rubfric::io::files::{InputFile, InputFiles};
 use rubfric::io::friction_data::read_friction_data;
 use rubfric::io::sweeps::read_sweeps;
-use rubfric_cli::commands::run::{RunArgs, DEFAULT_MAX_POINTS};
 use rubfric::material::{compound_warnings, Compound, PronyFitOptions};
 use rubfric::scenario::results::Cell;
 use rubfric::scenario::{
@@ -40,6 +39,7 @@ use rubfric::surface::input::parse_surface_table;
 use rubfric::surface::psd::{Convention, PsdKind};
 use rubfric::surface::{resolve_surface_with, Surface, SurfaceSpec, TabulatedPsd};
 use rubfric::units::{self, Kind};
+use rubfric_cli::commands::run::{RunArgs, DEFAULT_MAX_POINTS};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
