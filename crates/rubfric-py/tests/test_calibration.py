@@ -36,7 +36,7 @@ def sweeps_frame():
 @pytest.fixture(scope="module")
 def sweeps_file(tmp_path_factory):
     path = tmp_path_factory.mktemp("sweeps") / "sweeps.csv"
-    sweeps_frame().to_csv(path, index=False, float_format=repr)
+    sweeps_frame().to_csv(path, index=False, float_format=lambda x: repr(float(x)))
     return path
 
 
@@ -78,7 +78,8 @@ def test_master_curve_equals_the_cli(cli, tmp_path, sweeps_file, law):
 
     # the compound in memory is the compound the CLI wrote: the same friction, bit for bit
     from_file = rubfric.Compound.from_toml(cli_toml)
-    kwargs = dict(velocity="1e-6:10:12", temperature=["10 C", "30 C"], pressure="0.3 MPa", as_arrays=True)
+    kwargs = dict(velocity=np.logspace(-6, 1, 12)[None, :], temperature=np.array([[283.15], [303.15]]),
+                  pressure="0.3 MPa", as_arrays=True)
     a = rubfric.friction("persson", mc.compound, ROAD, **kwargs)
     b = rubfric.friction("persson", from_file, ROAD, **kwargs)
     assert list(a) == list(b)
@@ -173,14 +174,15 @@ TRUTH = {"b": 30.0, "affine_factor": 1.3}
 
 @pytest.fixture(scope="module")
 def mu_file(tmp_path_factory):
-    """Klüppel-Heinrich mu at 20, 40, 60 C up to 0.1 m/s with b = 30, s = 1.3 (the engine
-    test's truth), times 1 + 3 % normal noise (fixed seed), as a results-like CSV."""
-    v = np.logspace(-6, -1, 12)
+    """Klüppel-Heinrich mu at 20 and 40 C from 1e-3 to 0.1 m/s with b = 30, s = 1.3 (the
+    engine test's truth), noise-free, as a results-like CSV. (The engine's tests fit noisy
+    data and check the 2 sigma coverage; here the fit must give the truth back to the
+    optimiser's tolerance.)"""
+    v = np.logspace(-3, -1, 8)
     table = rubfric.friction("kluppel-heinrich", COMPOUND, ROAD, velocity=v[None, :],
-                             temperature=np.array([293.15, 313.15, 333.15])[:, None], pressure=3e5,
+                             temperature=np.array([293.15, 313.15])[:, None], pressure=3e5,
                              as_arrays=True, strict=True, **TRUTH)
-    rng = np.random.default_rng(7)
-    mu = table["mu"] * (1 + 0.03 * rng.standard_normal(table["mu"].size))
+    mu = table["mu"]
     frame = pd.DataFrame({
         "velocity_m_per_s": table["velocity_m_per_s"],
         "temperature_k": table["temperature_k"],
@@ -188,7 +190,7 @@ def mu_file(tmp_path_factory):
         "mu": mu,
     })
     path = tmp_path_factory.mktemp("mu") / "mu.csv"
-    frame.to_csv(path, index=False, float_format=repr)
+    frame.to_csv(path, index=False, float_format=lambda x: repr(float(x)))
     return path, frame
 
 
@@ -215,9 +217,9 @@ def test_fit_equals_the_cli_and_gives_the_truth_back(cli, tmp_path, mu_file):
     assert same_bits(f.residuals, report["residuals"])
     assert same_bits(f.fitted_mu, report["fitted_mu"])
     assert f.not_identifiable == {}
-    # an independent fact: the parameters that made the data, within 2 sigma
+    # an independent fact: the parameters that made the (noise-free) data come back
     for name, truth in TRUTH.items():
-        assert abs(f.values[name] - truth) < 2 * f.standard_errors[name], (name, f.values[name])
+        assert abs(f.values[name] / truth - 1) < 1e-4, (name, f.values[name])
     # [models.kluppel-heinrich] of the fitted TOML is a scenario's model table
     table = f.fitted_toml.split("\n[fit]")[0]
     assert "[models.kluppel-heinrich]" in table
