@@ -6,6 +6,7 @@ fit of noisy data generated with known parameters gives them back within 2 sigma
 
 import json
 import os
+import pickle
 
 import numpy as np
 import pandas as pd
@@ -110,6 +111,10 @@ def test_a_dataframe_and_a_dict_are_read_as_the_file(sweeps_file):
     for table in (frame, {k: frame[k].to_numpy() for k in frame.columns}):
         mc = rubfric.build_master_curve(table, "20 C")
         assert mc.master_csv == from_file.master_csv
+        # the built compound travels (Dask workers): its tables go with it, as bytes
+        again = pickle.loads(pickle.dumps(mc.compound))
+        assert same_bits(again.modulus([1.0, 1e3], [280.0, 300.0]).view(np.float64),
+                         mc.compound.modulus([1.0, 1e3], [280.0, 300.0]).view(np.float64))
         assert mc.shift == from_file.shift
         assert same_bits(mc.log10_shift_factor, from_file.log10_shift_factor)
     # other unit headers: T in C, moduli in MPa

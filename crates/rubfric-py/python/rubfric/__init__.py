@@ -26,7 +26,9 @@ cannot give a result (with ``strict=True``: a point outside its range). Without
 ``strict``, such a point has no numbers and its reason in the ``status`` column, as in
 the CLI. The GIL is released while the engine computes.
 
-:mod:`rubfric.dask` runs scenarios and large grids on a ``dask.distributed`` cluster.
+:func:`run` runs a scenario (and with ``out`` writes the run directory of ``rubfric run``);
+:func:`build_master_curve` and :func:`fit` are ``rubfric material build`` and ``rubfric
+fit``. :mod:`rubfric.dask` runs scenarios and large grids on a ``dask.distributed`` cluster.
 """
 
 from __future__ import annotations
