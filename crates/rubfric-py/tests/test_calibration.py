@@ -264,3 +264,28 @@ def test_fit_bad_input_raises_the_engines_message(tmp_path, mu_file):
         rubfric.fit("kluppel-heinrich", COMPOUND, ROAD, path, ["b"], residuals="square", b=40)
     with pytest.raises(ValueError, match="unknown model|no model"):
         rubfric.fit("kluppel", COMPOUND, ROAD, path, ["b"], b=40)
+
+
+def test_a_flat_parameter_is_not_identifiable_as_in_the_cli(cli, tmp_path):
+    """With the micro-texture crossover at 1 nm (below every excited length), the micro
+    fractal dimension has no effect on mu: the fit names it, gives it no number, and
+    leaves it out of [models], as `rubfric fit` does."""
+    data = tmp_path / "flat.csv"
+    data.write_text("velocity_m_per_s,mu\n1e-3,0.5\n3e-3,0.6\n1e-2,0.7\n3e-2,0.8\n1e-1,0.9\n")
+    cli_out = tmp_path / "cli.toml"
+    done = cli("fit", "--model", "kluppel-heinrich", "--compound", "builtin:sbr_tread", "--surface",
+               "builtin:asphalt_sharp", "--data", str(data), "--temperature", "20C", "--pressure", "0.3MPa",
+               "--parameters", "b,micro_fractal_dimension", "--option", "b=30",
+               "--option", "micro_fractal_dimension=2.3", "--option", "crossover_length=1 nm",
+               "--bounds", "micro_fractal_dimension=2.01:2.99", "--out", str(cli_out), "--json")
+    report = json.loads(done.stdout)
+    f = rubfric.fit("kluppel-heinrich", COMPOUND, ROAD, str(data), ["b", "micro_fractal_dimension"],
+                    temperature="20 C", pressure="0.3 MPa", b=30, micro_fractal_dimension=2.3,
+                    crossover_length="1 nm", bounds={"micro_fractal_dimension": (2.01, 2.99)})
+    assert f.fitted_toml == cli_out.read_text()
+    assert f.parameters == report["parameters"]
+    assert list(f.not_identifiable) == ["micro_fractal_dimension"]
+    assert "do not depend on it" in f.not_identifiable["micro_fractal_dimension"]
+    assert "micro_fractal_dimension" not in f.values and "b" in f.values
+    assert f.correlation[1] == [None, None]
+    assert "micro_fractal_dimension =" not in f.fitted_toml.split("\n[fit]")[0]
