@@ -101,7 +101,13 @@ fn print_table(title: &str, series: &[Series]) {
     }
 }
 
-fn draw(path: &Path, title: &str, y_label: &str, series: &[Series]) -> Result<(), Box<dyn Error>> {
+fn draw(
+    path: &Path,
+    title: &str,
+    y_label: &str,
+    legend: SeriesLabelPosition,
+    series: &[Series],
+) -> Result<(), Box<dyn Error>> {
     print_table(title, series);
     let mut rgb = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
     {
@@ -125,7 +131,7 @@ fn draw(path: &Path, title: &str, y_label: &str, series: &[Series]) -> Result<()
             .build_cartesian_2d(-8.0..3.0, (lo - pad)..(hi + pad))?;
         chart
             .configure_mesh()
-            .x_desc("log10 v (m/s)")
+            .x_desc("log₁₀ v (m/s)")
             .y_desc(y_label)
             .label_style(("sans-serif", 16))
             .draw()?;
@@ -140,6 +146,7 @@ fn draw(path: &Path, title: &str, y_label: &str, series: &[Series]) -> Result<()
         }
         chart
             .configure_series_labels()
+            .position(legend)
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .label_font(("sans-serif", 16))
@@ -172,12 +179,12 @@ fn main() -> Result<(), Box<dyn Error>> {
         (
             "kh_fig6a_blunt_load",
             blunt(),
-            "Fig. 6a case: blunt asphalt (D 2.11, 1.1 mm, 3.59 mm), 20 C",
+            "Fig. 6a case: blunt asphalt (D = 2.11, ξ⊥ = 1.1 mm, ξ∥ = 3.59 mm), 20 °C",
         ),
         (
             "kh_fig6b_sharp_load",
             sharp(),
-            "Fig. 6b case: sharp asphalt (D 2.14, 0.81 mm, 3.87 mm), 20 C",
+            "Fig. 6b case: sharp asphalt (D = 2.14, ξ⊥ = 0.81 mm, ξ∥ = 3.87 mm), 20 °C",
         ),
     ] {
         let m = model(road, KluppelOptions::default());
@@ -194,7 +201,8 @@ fn main() -> Result<(), Box<dyn Error>> {
         draw(
             &out.join(format!("{stem}.png")),
             title,
-            "log10 mu_H",
+            "log₁₀ μ_H",
+            SeriesLabelPosition::UpperLeft,
             &series,
         )?;
     }
@@ -208,7 +216,7 @@ fn main() -> Result<(), Box<dyn Error>> {
                     ..KluppelOptions::default()
                 },
             );
-            let label = format!("lambda_min {:.1} um", l * 1e6);
+            let label = format!("λ_min = {:.1} µm", l * 1e6);
             (
                 label,
                 curve(&m, "kh_fig7a", t_ref, 3e5, |s| s.mu_hysteresis.log10()),
@@ -217,23 +225,26 @@ fn main() -> Result<(), Box<dyn Error>> {
         .collect();
     draw(
         &out.join("kh_fig7a_lambda_min.png"),
-        "Fig. 7a case: sharp asphalt, 0.3 MPa, 20 C, fixed lambda_min",
-        "log10 mu_H",
+        "Fig. 7a case: sharp asphalt, 0.3 MPa, 20 °C, fixed λ_min",
+        "log₁₀ μ_H",
+        SeriesLabelPosition::UpperLeft,
         &series,
     )?;
     let m = model(sharp(), KluppelOptions::default());
     let temperatures = [0.0, 20.0, 40.0, 60.0];
-    for (stem, title, y_label, y) in [
+    for (stem, title, y_label, legend, y) in [
         (
             "kh_fig8_lambda_min",
-            "Fig. 8 case: lambda_min (Eq. 16), sharp asphalt, 0.3 MPa",
-            "log10 lambda_min (m)",
+            "Fig. 8 case: λ_min (Eq. 16), sharp asphalt, 0.3 MPa",
+            "log₁₀ λ_min (m)",
+            SeriesLabelPosition::UpperLeft,
             (|s: &KluppelContact| s.lambda_min.log10()) as fn(&KluppelContact) -> f64,
         ),
         (
             "kh_fig9a_contact_area",
-            "Fig. 9a case: A_c/A_0 (Eq. 17), sharp asphalt, 0.3 MPa",
-            "log10 A_c/A_0",
+            "Fig. 9a case: A_c/A₀ (Eq. 17), sharp asphalt, 0.3 MPa",
+            "log₁₀ A_c/A₀",
+            SeriesLabelPosition::LowerLeft,
             |s: &KluppelContact| s.area_ratio.log10(),
         ),
     ] {
@@ -241,12 +252,18 @@ fn main() -> Result<(), Box<dyn Error>> {
             .iter()
             .map(|&t| {
                 (
-                    format!("T = {t:.0} C"),
+                    format!("T = {t:.0} °C"),
                     contact_curve(&m, stem, t + CELSIUS, 3e5, y),
                 )
             })
             .collect();
-        draw(&out.join(format!("{stem}.png")), title, y_label, &series)?;
+        draw(
+            &out.join(format!("{stem}.png")),
+            title,
+            y_label,
+            legend,
+            &series,
+        )?;
     }
     // the bench's case (benches/kluppel.rs): a 100-velocity curve, 1e-6..10 m/s, 20 C,
     // 0.3 MPa, sharp asphalt; the best of 20 runs in this build's profile

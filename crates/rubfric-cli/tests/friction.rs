@@ -332,3 +332,77 @@ fn numbers_in_messages_are_short_and_in_the_users_unit() {
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("radius = -1e-300") && e.len() < 200, "{e}");
 }
+
+/// The Klüppel-Heinrich reproduction of issue #23 (`--pressure "10 kPa" --temperature 20C
+/// --velocities 1e-6:10:8` on the built-in sharp asphalt; there μ = 0 at 1-100 Pa and a
+/// failure at 1 MPa), on both built-in asphalts and at 1 Pa, 100 Pa, 10 kPa and 1 MPa:
+/// the command completes (exit 0) or completes with statuses (exit 3); every row of the
+/// CSV is either a positive finite μ whose contributions sum to it with an empty status,
+/// or an empty μ with a reason; no `inf`, `NaN` or `0` is written as a result.
+#[test]
+fn kluppel_heinrich_gives_a_prediction_or_a_status_at_every_load() {
+    let dir = tempfile::tempdir().unwrap();
+    for surface in ["builtin:asphalt_sharp", "builtin:asphalt_blunt"] {
+        for pressure in ["1 Pa", "100 Pa", "10 kPa", "1 MPa"] {
+            let out = dir.path().join("kh.csv");
+            let o = rubfric(&[
+                "friction",
+                "--model",
+                "kluppel-heinrich",
+                "--compound",
+                "builtin:sbr_tread",
+                "--surface",
+                surface,
+                "--pressure",
+                pressure,
+                "--temperature",
+                "20C",
+                "--velocities",
+                "1e-6:10:8",
+                "--out",
+                out.to_str().unwrap(),
+            ]);
+            let what = format!("{surface}, {pressure}");
+            let stderr = String::from_utf8_lossy(&o.stderr);
+            assert!(
+                matches!(o.status.code(), Some(0) | Some(3)),
+                "{what}: {:?} {stderr}",
+                o.status
+            );
+            let text = std::fs::read_to_string(&out).unwrap();
+            let mut lines = text.lines();
+            let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+            let column = |name: &str| header.iter().position(|c| *c == name).unwrap();
+            let (mu, hysteresis, adhesion, status) = (
+                column("mu"),
+                column("mu_hysteresis"),
+                column("mu_adhesion"),
+                column("status"),
+            );
+            let (mut results, mut statuses) = (0, 0);
+            for line in lines {
+                // a reason may hold commas: the numeric columns come first
+                let cells: Vec<&str> = line.splitn(header.len(), ',').collect();
+                let reason = cells[status].trim_matches('"');
+                if reason.is_empty() {
+                    let value = |k: usize| -> f64 {
+                        cells[k]
+                            .parse()
+                            .unwrap_or_else(|_| panic!("{what}: {line}"))
+                    };
+                    let total = value(mu);
+                    assert!(total.is_finite() && total > 0.0, "{what}: {line}");
+                    let sum = value(hysteresis) + value(adhesion);
+                    assert!((sum - total).abs() <= 1e-12 * total, "{what}: {line}");
+                    results += 1;
+                } else {
+                    assert!(cells[mu].is_empty(), "{what}: a status and a value: {line}");
+                    statuses += 1;
+                }
+            }
+            assert_eq!(results + statuses, 8, "{what}: {text}");
+            assert_eq!(o.status.code() == Some(3), statuses > 0, "{what}: {stderr}");
+            eprintln!("{what}: {results} results, {statuses} statuses");
+        }
+    }
+}

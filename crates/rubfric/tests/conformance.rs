@@ -6,7 +6,12 @@
 //! On a grid of extreme valid conditions (1e-10..1e3 m/s, -60..200 C, 1 kPa..20 MPa; with
 //! standstill times for a model of static friction):
 //! * a point has a result or a status with a reason, never both and never neither, and at
-//!   ordinary conditions (20 C, 0.3 MPa) every speed of the grid has a result;
+//!   ordinary conditions (20 C, 0.3 MPa) every speed of the grid up to 100 m/s has a result;
+//!   the grid's faster speeds (316 and 1000 m/s) may carry a status for any model. 100 m/s
+//!   is far beyond the sliding speed of any tire (a locked wheel slides at the vehicle's
+//!   speed, below ~80 m/s) or seal, while at 1000 m/s the excitation of a road's finer scales
+//!   (2 pi v/lambda up to ~1e10 rad/s) reaches a tread compound's glass transition even at
+//!   20 C, where a model built on rubber-elastic contact may rightly say it has no answer;
 //! * a result is finite, its contributions sum to `mu`, and `0 <= A/A0 <= 1` where given;
 //! * the scenario runner gives the same table, byte for byte, on 1 and on 2 threads;
 //! * every option's value written into a scenario (and given as `--option KEY=VALUE` text)
@@ -28,6 +33,10 @@ velocities = "1e-10 m/s:1e3 m/s:27"
 temperatures = ["-60 C", "20 C", "200 C"]
 pressures = ["1 kPa", "0.3 MPa", "20 MPa"]
 "#;
+
+/// The fastest speed of the grid at which every model must give a result at ordinary
+/// conditions (module docs), m/s.
+const ORDINARY_SPEED_LIMIT: f64 = 100.0;
 
 /// Standstill times added to the grid of a model of static friction.
 const STANDSTILLS: &str = "standstill_times = [\"1 s\", \"10 h\"]\n";
@@ -73,13 +82,16 @@ fn every_point_has_a_finite_result_or_a_status() {
     for entry in every_entry() {
         let scenario = scenario_of(&entry, "");
         let (_, plan, values) = run(&scenario, 2);
-        let (mut results, mut statuses) = (0, 0);
+        let (mut results, mut statuses, mut ordinary_results) = (0, 0, 0);
         for (chunk, chunk_values) in plan.chunks.iter().zip(&values) {
             let instance = &plan.instances[chunk.instance];
-            // ordinary conditions, where every model must give a result at every speed
-            let ordinary = scenario.conditions.temperatures[chunk.temperature] == 293.15
+            // ordinary conditions, where every model must give a result at every speed up to
+            // ORDINARY_SPEED_LIMIT
+            let ordinary_state = scenario.conditions.temperatures[chunk.temperature] == 293.15
                 && scenario.conditions.pressures[chunk.pressure] == 3e5;
             for (k, p) in chunk_values.points.iter().enumerate() {
+                let ordinary = ordinary_state
+                    && scenario.conditions.velocities[k] <= ORDINARY_SPEED_LIMIT * (1.0 + 1e-12);
                 let at = format!(
                     "{}: v = {:e} m/s, T = {} K, p = {} Pa, standstill {:?}",
                     entry.name,
@@ -102,6 +114,7 @@ fn every_point_has_a_finite_result_or_a_status() {
                     }
                     None => {
                         results += 1;
+                        ordinary_results += usize::from(ordinary);
                         assert!(p.mu.is_finite(), "{at}: mu = {}", p.mu);
                         assert_eq!(
                             p.contributions.len(),
@@ -137,6 +150,20 @@ fn every_point_has_a_finite_result_or_a_status() {
             }
         }
         assert!(results > 0, "{}: no result at all", entry.name);
+        // 25 of the grid's 27 speeds lie at or below the limit; each has a result (once per
+        // standstill time for a model of static friction)
+        let ordinary_speeds = scenario
+            .conditions
+            .velocities
+            .iter()
+            .filter(|&&v| v <= ORDINARY_SPEED_LIMIT * (1.0 + 1e-12))
+            .count();
+        assert_eq!(ordinary_speeds, 25);
+        assert!(
+            ordinary_results >= ordinary_speeds,
+            "{}: {ordinary_results} results at ordinary conditions",
+            entry.name
+        );
         eprintln!("{}: {results} results, {statuses} statuses", entry.name);
     }
 }

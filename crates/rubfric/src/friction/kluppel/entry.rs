@@ -12,7 +12,7 @@ use crate::units::Kind;
 const KLUPPEL_OPTIONS: &[OptionSpec] = &[
     OptionSpec::number(
         "b",
-        "ratio <delta>/<z_p> of the excited layer to the penetration depth (default 2, the paper's Figs. 5a-7a)",
+        "ratio <delta>/<z_p> of the excited layer to the penetration depth (default 50, the paper's Fig. 6b)",
     ),
     OptionSpec::number(
         "affine_factor",

@@ -42,9 +42,15 @@
 //! legible value), Figs. 5a, 6a, 7a an empty value (the extraction drops the digit `2`, so
 //! "2", "22" or "2.2"), Fig. 10 3.3. Default `b = 50` ([`EXCITED_LAYER_RATIO`]): with it the
 //! tread compound's μ_H on the paper's tracks is of the order of its Figs. 6-7
-//! (validation.md). `⟨z_p⟩` is not defined in the seed: here it is the GW mean penetration
-//! of the summits in contact, `⟨z_p⟩ = σ̃_s F₁(t_s)/F₀(t_s)` (Eqs. 3-4 per contact), so that
-//! the load enters through `d_s` as the paper says below Eq. 17.
+//! (validation.md). `⟨z_p⟩` here is the GW mean penetration of the summits in contact,
+//! `⟨z_p⟩ = σ̃_s F₁(t_s)/F₀(t_s)` (Eqs. 3-4 per contact), so that the load enters through
+//! `d_s` as the paper says below Eq. 17. **Open:** the seed does print a law, Eq. 24,
+//! `⟨z_p⟩ = σ̃ F₁(d/σ̃)` with `F₁` of Eq. 25 (the profile's penetrated volume per nominal
+//! area, no `1/F₀`; the review's Eq. 29 gives `π ξ∥ σ₀/E'(ω_min)` instead). With the strain
+//! `z/⟨δ⟩` above (`μ_H ∝ 1/⟨δ⟩`) Eq. 24 would make `μ_H` diverge faster still at low load;
+//! with `⟨δ⟩` in the numerator, as Eq. 23 is printed, both published laws make `⟨δ⟩/σ₀`
+//! nearly load-independent. Which pairing the paper means is not settled here
+//! (validation.md, Range).
 //!
 //! **Adhesion**: [`ShearLaw::Kluppel`] with the compound's `[adhesion.kluppel]` parameters,
 //! times the true contact area `A_c/A₀` of Eq. 17, over `σ₀` (review Eq. 31).
@@ -53,22 +59,50 @@
 //! summits' GW area (Eq. 4) reaches the nominal area: Sec. 2.2 needs independent asperities;
 //! (b) Eq. 13 has no root below `ξ∥` (the load does not fill the largest asperities'
 //! cavities) or the root lies below the atomic scale; (c) `A_c/A₀` of Eq. 17 exceeds 1;
-//! (d) the lowest excitation frequency `ω_min` lies above the frequency of the loss-modulus
-//! maximum at that temperature: the whole excited band is then on the glassy flank (`E''`
-//! falling with frequency), where the rubber is a glass and the paper's rubber-elastic contact
-//! (Hertz at `ν = 1/2`, Eqs. 3 and 10) does not hold — the paper itself names this regime
-//! ("even the lower cut-off frequency is located within the rubber-glass transition") when
-//! discussing Fig. 8. Below that limit the linear theory is applied as printed: near the
-//! transition `μ_H ∝ E''/σ₀` grows without the saturation of the paper's curves (on the
-//! built-in tread compound μ_H exceeds 1 within about two decades of it at low load;
-//! validation.md), and the diagnostic `glass_transition_decades` gives every result's
-//! distance from it.
+//! (e, below) `μ_H` exceeds the profile's slope in contact; (d) the lowest excitation frequency `ω_min = 2πv/ξ∥` lies above the frequency of the
+//! compound's `tan δ` maximum at that temperature (the reason gives the distance in decades).
+//!
+//! *Reading of (d), and why `ω_min`.* Above the `tan δ` maximum (the middle of the glass
+//! transition on the frequency axis; the paper builds its master curves by making the
+//! `tan δ` curves smooth, Sec. 3) the storage modulus climbs towards the glassy plateau and
+//! the rubber no longer conforms as a rubber. Which end of the excited band
+//! `[ω_min, ω_max]` to compare follows from where the paper's laws take the modulus: the
+//! apparent stress (Eq. 8), hence `t_s`, the penetration `⟨z_p⟩` and the excited layer
+//! `⟨δ⟩`, all use `|E*(ω_min)|` — the largest asperities, which carry the load, are met at
+//! `ω_min`. The upper end `ω_max = 2πv/λ_min` is *inside* the paper's model when it reaches
+//! the transition: its abstract takes the master curve "up to high frequencies in the glassy
+//! zone", Eq. 13 with `|E*(ω_max)|` then raises `λ_min` (the upturn of its Fig. 8, which it
+//! calls reasonable, "even the lower cut-off frequency" being in the transition there), and
+//! its friction curves owe their maximum to the band's upper part crossing the loss peak.
+//! So a status where `ω_max` passes the `tan δ` maximum would refuse what the paper
+//! computes (with the built-in tread compound at 20 °C and 0.3 MPa on the sharp track:
+//! every speed from 3.2 m/s), while one where `ω_min` passes it marks where Eq. 8 and
+//! `⟨z_p⟩` would rest on a glassy modulus. The earlier limit at the `E''` maximum (1-2
+//! decades further into the transition) let the linear law run there: `μ_H ∝ E''/σ₀`
+//! reached 57 between the two maxima. Every result carries `glass_transition_decades`,
+//! `log₁₀` of the `tan δ` maximum's frequency over `ω_min` (positive for every result).
+//!
+//! (e) `μ_H` of Eq. 23 exceeds the rms slope of the profile over the contact interval
+//! `[λ_min, ξ∥]`, `(∫ (2πf)² S(f) df)^{1/2}` with Eq. 2 between `1/ξ∥` and `1/λ_min` (one
+//! regime: `2π ξ⊥/ξ∥ [H((ξ∥/λ_min)^{2−2H} − 1)/(2−2H)]^{1/2}`). *Why.* Without adhesion
+//! the road acts on the rubber through normal stress alone (Sec. 2.4: oscillating forces
+//! transmitted by the asperities), and the hysteresis friction force is the tangential part
+//! of that stress on the flanks it presses: `μ_H` is a pressure-weighted mean slope of the
+//! surface in contact. Eq. 23 does not know this: it charges the dissipation of a layer
+//! `⟨δ⟩` over the whole nominal area, whatever the load, while `⟨z_p⟩` per contact (and so
+//! `⟨δ⟩`) changes little with it, so `μ_H` follows `1/σ₀` at low load (measured: from
+//! 0.3 MPa to 1 kPa the spectrum integral changes by < 50 %, `⟨z_p⟩` by 2-4×, `σ₀` by
+//! 300×; μ_H = 3.7·10⁵ at 1 Pa on the blunt track) and, near the transition, grows with
+//! `E''` (13 at −20 °C, 0.1 mm/s, 0.1 MPa). A mean slope above the rms slope would need the
+//! load to rest on the steepest front flanks only; the rms slope (3-6 on the paper's tracks)
+//! is taken as the bound beyond which the number is not a prediction. The state carries it
+//! as `contact_slope`.
 //!
 //! **Numerics.** Prepared once: `E''` and `|E|` of the compound at its reference temperature
 //! on a uniform grid in `ln ω` (32 per decade over 10⁻¹⁶..10²² rad/s, cubic Hermite;
 //! outside it the modulus is evaluated directly), `ln F₀`, `ln F₁`, `ln F_{3/2}` on a
-//! uniform grid in `t` (`−8 ≤ t ≤ 12`, spacing 0.01), and the frequencies of the `tan δ` and
-//! `E''` maxima.
+//! uniform grid in `t` (`−8 ≤ t ≤ 12`, spacing 0.01), and the frequency of the `tan δ`
+//! maximum (on the table's grid, 1/32 decade).
 //! Per evaluation: the shift; `t_s` from the inverted `F_{3/2}` table; `λ_min` by Brent's
 //! method on Eq. 13; the spectrum integral by Gauss-Legendre (8 nodes per decade of `ω`).
 //! The reference path ([`KluppelHeinrichModel::evaluate_reference`]) runs the same formulas
@@ -215,8 +249,6 @@ struct ModulusTables {
     ln_range: (f64, f64),
     /// `ln ω` of the largest `tan δ` on the table's grid (reference temperature).
     ln_tan_delta_peak: f64,
-    /// `ln ω` of the largest `E''` on the table's grid (reference temperature).
-    ln_loss_peak: f64,
 }
 
 impl ModulusTables {
@@ -244,14 +276,8 @@ impl ModulusTables {
                 }
             })
         };
-        let loss_peak = if loss.iter().all(|&x| x == loss[0]) {
-            n
-        } else {
-            (0..=n).fold(0, |best, k| if loss[k] > loss[best] { k } else { best })
-        };
         Ok(Self {
             ln_tan_delta_peak: u0 + h * peak as f64,
-            ln_loss_peak: u0 + h * loss_peak as f64,
             modulus: UniformHermitePair::smooth(u0, h, loss, magnitude).map_err(numerics)?,
             ln_range: (u0, u1),
         })
@@ -311,8 +337,8 @@ pub struct KluppelContact {
     /// `ω_max = 2πv/λ_min`, rad/s.
     pub omega_max: f64,
     /// `log₁₀` of the `tan δ` maximum's frequency over `ω_min`: how many decades the slowest
-    /// excitation lies below the glass transition (negative: between the `tan δ` and `E''`
-    /// maxima; above the `E''` maximum a point is a status, range (d)).
+    /// excitation lies below the glass transition (negative: above the `tan δ` maximum, where
+    /// the friction gives a status, range (d); the contact layer alone is given there).
     pub glass_transition_decades: f64,
 }
 
@@ -327,6 +353,9 @@ pub struct KluppelState {
     pub mu_hysteresis_micro: f64,
     /// `μ_A`.
     pub mu_adhesion: f64,
+    /// The profile's rms slope over the contact interval `[λ_min, ξ∥]`, the bound of range
+    /// (e) on `μ_H`.
+    pub contact_slope: f64,
 }
 
 impl KluppelHeinrichModel {
@@ -463,6 +492,40 @@ impl KluppelHeinrichModel {
                     .map_err(numerics)
             }
         }
+    }
+
+    /// The profile's rms slope over the contact interval `[λ_min, ξ∥]`: `(∫ (ω/v)² S_z(ω)
+    /// dω)^{1/2}` over `[ω_min, ω_max]` (the height spectrum of Eq. 2 weighted by `(2πf)²`),
+    /// by the same quadrature as the hysteresis integral.
+    fn contact_slope(
+        &self,
+        path: Path,
+        velocity: f64,
+        omega_min: f64,
+        omega_max: f64,
+    ) -> Result<f64, FrictionError> {
+        let r = &self.surface.roughness;
+        // (ω/v)² S_z dω = (ω/v)² H C_z d ln ω,  λ = 2πv/ω
+        let integrand = |ln_omega: f64| {
+            let omega = ln_omega.exp();
+            let lambda = 2.0 * PI * velocity / omega;
+            (omega / velocity).powi(2) * r.local_hurst(lambda) * r.hdc(lambda)
+        };
+        let (a, b) = (omega_min.ln(), omega_max.ln());
+        if b <= a {
+            return Ok(0.0);
+        }
+        let crossover = r
+            .micro
+            .map(|(lc, _)| (2.0 * PI * velocity / lc).ln())
+            .filter(|&c| c > a && c < b);
+        let square = match crossover {
+            Some(c) => {
+                self.integrate(path, a, c, &integrand)? + self.integrate(path, c, b, &integrand)?
+            }
+            None => self.integrate(path, a, b, &integrand)?,
+        };
+        Ok(square.sqrt())
     }
 
     /// `∫ ω E''(ω) S(ω) dω` over `[ω_min, ω_max]` split at `ω₂`, as `(total, micro part)`.
@@ -613,15 +676,17 @@ impl KluppelHeinrichModel {
         pressure: f64,
     ) -> Result<KluppelState, FrictionError> {
         let omega_min = 2.0 * PI * velocity / self.surface.roughness.xi_par;
-        // (d) the glassy flank: ω_min above the loss-modulus maximum at this temperature
-        let ln_loss_peak = self.moduli.ln_loss_peak - shift.ln_a;
-        if omega_min.ln() > ln_loss_peak {
+        // (d) the glassy flank: ω_min above the tan δ maximum at this temperature
+        let decades = self.glass_transition_decades(shift, omega_min);
+        if decades < 0.0 {
             return Err(FrictionError::OutOfRange(format!(
                 "the lowest excitation frequency 2 pi v/xi_par = {omega_min:.3e} rad/s lies \
-                 above the loss-modulus maximum ({:.3e} rad/s at this temperature): the whole \
-                 excited band is on the glassy flank of the glass transition, outside the \
-                 rubber-elastic contact of the theory",
-                ln_loss_peak.exp()
+                 {:.2} decades above the compound's tan delta maximum ({:.3e} rad/s at this \
+                 temperature): the largest asperities, which carry the load (Eq. 8), meet \
+                 the rubber on the glassy flank of its glass transition, outside the \
+                 rubber-elastic contact and penetration laws of the theory",
+                -decades,
+                (self.moduli.ln_tan_delta_peak - shift.ln_a).exp()
             )));
         }
         let contact = self.contact_at(path, shift, velocity, pressure)?;
@@ -629,12 +694,27 @@ impl KluppelHeinrichModel {
             self.spectrum_integral(path, shift, velocity, omega_min, contact.omega_max)?;
         let excited_layer = self.options.penetration_factor * contact.mean_penetration;
         let factor = 1.0 / (2.0 * PI * pressure * velocity * excited_layer);
+        // (e) μ_H above the rms slope of the profile in contact
+        let slope = self.contact_slope(path, velocity, omega_min, contact.omega_max)?;
+        if factor * integral > slope {
+            return Err(FrictionError::OutOfRange(format!(
+                "Eq. 23 gives mu_H = {:.3}, above the rms slope {slope:.3} of the profile over \
+                 the contact interval [lambda_min, xi_par] = [{:.3e}, {:.3e}] m: hysteresis \
+                 friction is the tangential part of the normal stress on the asperities' \
+                 flanks and cannot exceed their slope; at this load ({pressure:.3e} Pa) the \
+                 theory's dissipation over the whole nominal area is not balanced by the load",
+                factor * integral,
+                contact.lambda_min,
+                self.surface.roughness.xi_par
+            )));
+        }
         let tau = self.shear.shear_stress(velocity, shift.log10_a);
         Ok(KluppelState {
             contact,
             mu_hysteresis: factor * integral,
             mu_hysteresis_micro: factor * micro,
             mu_adhesion: tau * contact.area_ratio / pressure,
+            contact_slope: slope,
         })
     }
 

@@ -207,6 +207,7 @@ fn fast_path_matches_reference() {
                     fast.contact.mean_penetration,
                     slow.contact.mean_penetration,
                 ),
+                ("slope", fast.contact_slope, slow.contact_slope),
             ] {
                 assert!(close(a, b, 2e-5), "{name} at v={v} T={t} p={p}: {a} vs {b}");
             }
@@ -409,7 +410,7 @@ fn magnitude_and_persson_comparison() {
 }
 
 /// Points outside the theory get a status with a reason, never a number: the glassy flank
-/// (−20 °C at 10 m/s: ω_min = 1.6e4 rad/s lies above the compound's loss maximum), a load whose
+/// (−20 °C at 10 m/s: ω_min = 1.6e4 rad/s lies above the compound's tan δ maximum), a load whose
 /// summit contacts cover the nominal area, and on a grid of −20..60 °C, 1e-8..100 m/s,
 /// 0.1..1 MPa every point is a finite μ or an out-of-range status.
 #[test]
@@ -455,6 +456,100 @@ fn points_outside_the_theory_get_a_status() {
     }
     eprintln!("{ok} results, {out} statuses, largest mu {largest:?}");
     assert!(ok > 0 && out > 0);
+}
+
+/// Range (d) sits at the compound's `tan δ` maximum: located here independently (golden
+/// section on the compound's own modulus at −20 °C, not the model's table), the speed whose
+/// `ω_min = 2πv/ξ∥` lies 0.1 decade below it gives a result (1 MPa) with `glass_transition_decades`
+/// 0.1 (to the table's 1/32 decade), 0.1 decade above it a status whose reason names the
+/// distance in decades. The point of the former limit's gap (−20 °C, 1 cm/s, 0.1 MPa:
+/// 1.8 decades above the `tan δ` maximum, below the `E''` maximum, μ_H = 57 before) is a
+/// status.
+#[test]
+fn glassy_flank_status_is_at_the_tan_delta_maximum() {
+    let t = 253.15;
+    let compound = tread();
+    let at = compound.at_temperature(t).unwrap();
+    let tan_delta = |lw: f64| {
+        let m = at.modulus(10f64.powf(lw));
+        m.loss / m.storage
+    };
+    // coarse scan, then golden section on log10 ω
+    let (mut a, mut b) = {
+        let best = (-400..=400)
+            .map(|k| f64::from(k) * 0.05)
+            .fold(0.0, |x: f64, y| if tan_delta(y) > tan_delta(x) { y } else { x });
+        (best - 0.05, best + 0.05)
+    };
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    while b - a > 1e-6 {
+        let (c, d) = (b - g * (b - a), a + g * (b - a));
+        if tan_delta(c) > tan_delta(d) {
+            b = d
+        } else {
+            a = c
+        }
+    }
+    let log_peak = (a + b) / 2.0;
+    let m = model(sharp(), KluppelOptions::default());
+    let speed = |decades: f64| 10f64.powf(log_peak + decades) * 3.87e-3 / (2.0 * PI);
+    // at 1 MPa, where μ_H stays below the slope bound (e) up to the limit
+    let below = m.evaluate(&Conditions::new(speed(-0.1), t, 1e6)).unwrap();
+    let gap = below.diagnostic("glass_transition_decades").unwrap();
+    assert!((gap - 0.1).abs() < 1.0 / 32.0, "{gap}");
+    let reason = match m.evaluate(&Conditions::new(speed(0.1), t, 1e6)) {
+        Err(FrictionError::OutOfRange(r)) => r,
+        other => panic!("0.1 decade above the tan delta maximum: {other:?}"),
+    };
+    let named: f64 = reason
+        .split(" decades above")
+        .next()
+        .and_then(|head| head.rsplit(' ').next())
+        .and_then(|x| x.parse().ok())
+        .unwrap_or_else(|| panic!("no distance in decades: {reason}"));
+    assert!((named - 0.1).abs() < 1.0 / 32.0, "{reason}");
+    assert!(reason.contains("tan delta maximum"), "{reason}");
+    let former_gap = m.evaluate(&Conditions::new(1e-2, t, 1e5));
+    assert!(
+        matches!(&former_gap, Err(FrictionError::OutOfRange(r)) if r.contains("decades above")),
+        "{former_gap:?}"
+    );
+}
+
+/// Range (e): the bound is the rms slope of Eq. 2's profile over `[λ_min, ξ∥]`, in closed
+/// form `2π ξ⊥/ξ∥ [H((ξ∥/λ_min)^{2−2H} − 1)/(2−2H)]^{1/2}` for one regime (against the
+/// model's quadrature at a result), and the points where Eq. 23 exceeds it get a status
+/// naming both numbers: the reproduction of issue #23 at 1 Pa on the blunt track (μ_H was
+/// 115-3.7e5 there), 10 kPa at 10 m/s on the sharp track (24), and −20 °C, 0.1 mm/s,
+/// 0.1 MPa near the transition (13.2).
+#[test]
+fn mu_above_the_slope_in_contact_is_a_status() {
+    for (road, v, t, p) in [
+        (sharp(), 1e-2, T_REF, 3e5),
+        (blunt(), 1.0, T_REF, 1e5),
+        (sharp(), 10.0, T_REF, 3e5),
+    ] {
+        let s = model(road, KluppelOptions::default())
+            .state(&Conditions::new(v, t, p))
+            .unwrap();
+        let h = road.hurst;
+        let x = (road.xi_par / s.contact.lambda_min).powf(2.0 - 2.0 * h);
+        let closed =
+            2.0 * PI * road.xi_perp / road.xi_par * (h * (x - 1.0) / (2.0 - 2.0 * h)).sqrt();
+        assert!(close(s.contact_slope, closed, 1e-8), "{} vs {closed}", s.contact_slope);
+        assert!(s.mu_hysteresis < s.contact_slope);
+    }
+    for (road, v, t, p) in [
+        (blunt(), 1e-6, T_REF, 1.0),
+        (blunt(), 10.0, T_REF, 1.0),
+        (sharp(), 10.0, T_REF, 1e4),
+        (sharp(), 1e-4, 253.15, 1e5),
+    ] {
+        match model(road, KluppelOptions::default()).state(&Conditions::new(v, t, p)) {
+            Err(FrictionError::OutOfRange(r)) => assert!(r.contains("rms slope"), "{r}"),
+            other => panic!("v {v} T {t} p {p}: {other:?}"),
+        }
+    }
 }
 
 /// Adhesion: μ_A = τ_s(v a_T) A_c/A₀/σ₀ with Klüppel's τ_s law written out here.
