@@ -411,8 +411,10 @@ fn magnitude_and_persson_comparison() {
 
 /// Points outside the theory get a status with a reason, never a number: the glassy flank
 /// (−20 °C at 10 m/s: ω_min = 1.6e4 rad/s lies above the compound's tan δ maximum), a load whose
-/// summit contacts cover the nominal area, and on a grid of −20..60 °C, 1e-8..100 m/s,
-/// 0.1..1 MPa every point is a finite μ or an out-of-range status.
+/// summit contacts cover the nominal area, and on the range grid (both tracks, −20..60 °C,
+/// 1 kPa..1 MPa, 17 speeds 1e-6..100 m/s) every point is a finite μ at or below the slope
+/// bound of range (e) with ω_min below the tan δ maximum, or an out-of-range status; the
+/// counts and the largest μ are printed (validation.md, Range).
 #[test]
 fn points_outside_the_theory_get_a_status() {
     let m = model(sharp(), KluppelOptions::default());
@@ -426,35 +428,38 @@ fn points_outside_the_theory_get_a_status() {
         matches!(crushed, Err(FrictionError::OutOfRange(_))),
         "{crushed:?}"
     );
-    let (mut ok, mut out, mut largest) = (0, 0, (0.0f64, String::new()));
-    for t in [253.15, 273.15, 293.15, 313.15, 333.15] {
-        for k in -8..=2 {
-            for p in [1e5, 3e5, 1e6] {
-                match m.evaluate(&Conditions::new(10f64.powi(k), t, p)) {
-                    Ok(r) => {
-                        assert!(r.mu.is_finite() && r.mu >= 0.0);
-                        if r.mu > 1.0 {
-                            let gap = r.diagnostic("glass_transition_decades").unwrap();
-                            eprintln!(
-                                "mu {:.3} at T {t} v 1e{k} p {p}: {gap:.2} decades below Tg",
-                                r.mu
-                            );
+    let (mut ok, mut out, mut above_two) = (0, 0, 0);
+    let mut largest = (0.0f64, String::new());
+    for (name, road) in [("sharp", sharp()), ("blunt", blunt())] {
+        let m = model(road, KluppelOptions::default());
+        for t in [253.15, 273.15, 293.15, 313.15, 333.15] {
+            for p in [1e3, 1e4, 1e5, 3e5, 1e6] {
+                for k in -12..=4 {
+                    let v = 10f64.powf(f64::from(k) / 2.0);
+                    let at = format!("{name} T {t} v {v:.1e} p {p}");
+                    match m.state(&Conditions::new(v, t, p)) {
+                        Ok(s) => {
+                            let mu = s.mu_hysteresis + s.mu_adhesion;
+                            assert!(mu.is_finite() && mu > 0.0, "{at}: {mu}");
+                            assert!(s.mu_hysteresis <= s.contact_slope, "{at}");
+                            assert!(s.contact.glass_transition_decades >= 0.0, "{at}");
+                            above_two += usize::from(mu > 2.0);
+                            if mu > largest.0 {
+                                largest = (mu, at);
+                            }
+                            ok += 1;
                         }
-                        if r.mu > largest.0 {
-                            largest = (r.mu, format!("T {t} v 1e{k} p {p}"));
+                        Err(FrictionError::OutOfRange(reason)) => {
+                            assert!(!reason.is_empty());
+                            out += 1;
                         }
-                        ok += 1;
+                        Err(e) => panic!("{at}: {e}"),
                     }
-                    Err(FrictionError::OutOfRange(reason)) => {
-                        assert!(!reason.is_empty());
-                        out += 1;
-                    }
-                    Err(e) => panic!("T {t} v 1e{k} p {p}: {e}"),
                 }
             }
         }
     }
-    eprintln!("{ok} results, {out} statuses, largest mu {largest:?}");
+    eprintln!("{ok} results ({above_two} above 2), {out} statuses, largest mu {largest:?}");
     assert!(ok > 0 && out > 0);
 }
 
@@ -478,7 +483,10 @@ fn glassy_flank_status_is_at_the_tan_delta_maximum() {
     let (mut a, mut b) = {
         let best = (-400..=400)
             .map(|k| f64::from(k) * 0.05)
-            .fold(0.0, |x: f64, y| if tan_delta(y) > tan_delta(x) { y } else { x });
+            .fold(
+                0.0,
+                |x: f64, y| if tan_delta(y) > tan_delta(x) { y } else { x },
+            );
         (best - 0.05, best + 0.05)
     };
     let g = (5f64.sqrt() - 1.0) / 2.0;
@@ -536,7 +544,11 @@ fn mu_above_the_slope_in_contact_is_a_status() {
         let x = (road.xi_par / s.contact.lambda_min).powf(2.0 - 2.0 * h);
         let closed =
             2.0 * PI * road.xi_perp / road.xi_par * (h * (x - 1.0) / (2.0 - 2.0 * h)).sqrt();
-        assert!(close(s.contact_slope, closed, 1e-8), "{} vs {closed}", s.contact_slope);
+        assert!(
+            close(s.contact_slope, closed, 1e-8),
+            "{} vs {closed}",
+            s.contact_slope
+        );
         assert!(s.mu_hysteresis < s.contact_slope);
     }
     for (road, v, t, p) in [
