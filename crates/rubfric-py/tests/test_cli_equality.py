@@ -34,9 +34,11 @@ CASES = [
 @pytest.mark.parametrize("model,flags,options", CASES, ids=[f"{m} {' '.join(f)}" for m, f, _ in CASES])
 def test_friction_equals_cli(cli, tmp_path, inputs, model, flags, options):
     out = tmp_path / "cli.csv"
+    # Klüppel-Heinrich gives statuses on this grid (0 C, 0.1 MPa above ~0.1 m/s: mu_H above
+    # the profile's slope in contact), and exit status 3 with them
     cli("friction", "--model", model, "--compound", "builtin:sbr_tread", "--surface", "builtin:asphalt_sharp",
         "--temperature", ",".join(TEMPERATURES), "--pressure", ",".join(PRESSURES),
-        "--velocities", "1e-6:10:36", *flags, "--out", str(out))
+        "--velocities", "1e-6:10:36", *flags, "--out", str(out), partial=model == "kluppel-heinrich")
     header, body = read_csv(out)
     compound, surface = inputs
     # the CLI's grid is temperature, pressure, velocity (fastest): the same order as the
