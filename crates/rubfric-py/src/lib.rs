@@ -939,6 +939,7 @@ struct PyPlan {
 fn plan_error(e: PlanError) -> PyErr {
     match e {
         PlanError::Catalog(c) => catalog_error(c),
+        PlanError::Band(message) => bad_input(format!("scenario: {message}")),
     }
 }
 
@@ -964,6 +965,12 @@ impl PyPlan {
                 let files = input_files(&files.unwrap_or_default());
                 let scenario = parse_scenario(&text, &base, &catalog)
                     .map_err(|e| bad_input(format!("scenario: {e}")))?;
+                if let Some(m) = scenario.models.iter().find(|m| m.uncertainty.is_some()) {
+                    return Err(bad_input(format!(
+                        "scenario: [uncertainty.{}]: sensitivity bands are computed by `rubfric run`; the Python API does not give them yet (remove the [uncertainty] section here)",
+                        m.name
+                    )));
+                }
                 let compound = scenario
                     .load_compound_with(&files)
                     .map_err(|e| bad_input(format!("scenario: {e}")))?;
@@ -1132,7 +1139,10 @@ impl PyPlan {
                     },
                 })
                 .collect();
-            out.push(ChunkValues { points });
+            out.push(ChunkValues {
+                points,
+                bands: None,
+            });
         }
         Ok(out)
     }

@@ -28,9 +28,10 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use journal::{chunk_bytes, fnv1a, Journal, Manifest, RunLock, RunState};
 use rubfric::friction::{Catalog, OptionValue};
 use rubfric::io::files::{InputFile, InputFiles};
+use rubfric::fit::ResidualForm;
 use rubfric::scenario::{
-    parse_scenario, peaks, ChunkValues, ImageFormat, Plan, PlanSize, ResultsTable, RunError,
-    Scenario,
+    parse_scenario, peaks, BandRule, ChunkValues, ImageFormat, Plan, PlanSize, ResultsTable,
+    RunError, Scenario, Spread,
 };
 use rubfric::surface::resolve_surface_with;
 use serde_json::json;
@@ -198,7 +199,17 @@ pub(crate) fn execute(
     super::material::warn_about(&scenario.compound, &compound);
     let surface = resolve_surface_with(&scenario.surface, &files)
         .map_err(|e| CliError(format!("{}: surface: {e}", source.name)))?;
-    let mut run_dir = match RunDirectory::open(args, &scenario, &source, &files.files())? {
+    // the fitted files of the bands count among the inputs (their text was read with the
+    // scenario)
+    let mut inputs = files.files();
+    inputs.extend(scenario.models.iter().filter_map(|m| {
+        let (path, text) = m.uncertainty.as_ref()?.fitted_file.as_ref()?;
+        Some(InputFile {
+            path: path.clone(),
+            bytes: Some(text.as_bytes().into()),
+        })
+    }));
+    let mut run_dir = match RunDirectory::open(args, &scenario, &source, &inputs)? {
         Opened::Ready(d) => d,
         Opened::AlreadyComplete(line) => {
             return Ok(Outcome {
@@ -646,7 +657,12 @@ fn compute(
     Ok(Computed {
         values: slots
             .into_iter()
-            .map(|s| s.unwrap_or(ChunkValues { points: Vec::new() }))
+            .map(|s| {
+                s.unwrap_or(ChunkValues {
+                    points: Vec::new(),
+                    bands: None,
+                })
+            })
             .collect(),
         computed: pending.len(),
         resumed,
@@ -662,6 +678,7 @@ struct Written {
     wall_seconds: f64,
     threads: usize,
     resumed: usize,
+    bands: Vec<BandCount>,
 }
 
 /// Renders the final outputs into the staging folder, `results.csv`, the plots, `index.html`,
@@ -679,6 +696,7 @@ fn write_outputs(
     run_dir.journal.remove_staging()?;
     std::fs::create_dir_all(dir).context(dir.display())?;
     let failures = failure_list(plan, values);
+    let band_list = band_counts(scenario, plan, values);
     let mut files = Vec::new();
     write_atomic(
         &dir.join("results.csv"),
@@ -722,6 +740,7 @@ fn write_outputs(
                 plan,
                 &peak_list,
                 &failures,
+                &band_list,
                 &report_figures,
             )
             .as_bytes(),
@@ -735,7 +754,14 @@ fn write_outputs(
     };
     let (wall_seconds, threads, resumed) = (timing.wall_seconds, timing.threads, timing.resumed);
     let summary = summary_json(
-        scenario, source, plan, &peak_list, &failures, &files, timing,
+        scenario,
+        source,
+        plan,
+        &peak_list,
+        &failures,
+        &files,
+        timing,
+        &band_list,
     );
     let mut summary_text =
         serde_json::to_string_pretty(&summary).map_err(|e| CliError(e.to_string()))?;
@@ -749,6 +775,7 @@ fn write_outputs(
         wall_seconds,
         threads,
         resumed,
+        bands: band_list,
     })
 }
 
@@ -876,6 +903,26 @@ fn console_lines(
         ));
     }
     lines.push(String::new());
+    for b in &w.bands {
+        if let Some(u) = scenario
+            .models
+            .iter()
+            .find(|m| m.name == b.model)
+            .and_then(|m| m.uncertainty.as_ref())
+        {
+            lines.push(format!("band         {}: {}", b.model, u.description()));
+        }
+        if b.points_without_band > 0 {
+            lines.push(format!(
+                "             {} points have no band (band_status column of results.csv), e.g.: {}",
+                b.points_without_band,
+                b.first_reason.as_deref().unwrap_or_default()
+            ));
+        }
+    }
+    if !w.bands.is_empty() {
+        lines.push(String::new());
+    }
     if !w.failures.is_empty() {
         lines.push(format!(
             "partial      {} of {} points have no result (status column of results.csv):",
@@ -1000,6 +1047,7 @@ fn summary_json(
     failures: &[Failure],
     files: &[String],
     t: Timing,
+    bands: &[BandCount],
 ) -> serde_json::Value {
     let numbers = |v: &[f64]| v.iter().map(|&x| json_number(x)).collect::<Vec<_>>();
     let option_json = |v: &OptionValue| match v {
@@ -1061,7 +1109,7 @@ fn summary_json(
             })
         })
         .collect();
-    json!({
+    let mut summary = json!({
         "rubfric_version": env!("CARGO_PKG_VERSION"),
         "scenario": {
             "source": source.name,
@@ -1090,7 +1138,115 @@ fn summary_json(
             "chunks_from_journal": t.resumed,
         },
         "files": files,
-    })
+    });
+    if let (Some(map), false) = (summary.as_object_mut(), bands.is_empty()) {
+        map.insert("bands".into(), bands_json(scenario, bands));
+    }
+    summary
+}
+
+/// The bands of a run's models: how many points of each model's instances have none, and
+/// the first reason.
+pub(crate) struct BandCount {
+    pub model: String,
+    pub points_without_band: usize,
+    pub first_reason: Option<String>,
+}
+
+/// One [`BandCount`] per model with an uncertainty, in scenario order.
+pub(crate) fn band_counts(scenario: &Scenario, plan: &Plan, values: &[ChunkValues]) -> Vec<BandCount> {
+    scenario
+        .models
+        .iter()
+        .filter(|m| m.uncertainty.is_some())
+        .map(|m| {
+            let mut count = BandCount {
+                model: m.name.clone(),
+                points_without_band: 0,
+                first_reason: None,
+            };
+            for (chunk, v) in plan.chunks.iter().zip(values) {
+                if plan.instances[chunk.instance].model != m.name {
+                    continue;
+                }
+                for b in v.bands.iter().flatten() {
+                    if let Some(reason) = &b.status {
+                        count.points_without_band += 1;
+                        count.first_reason.get_or_insert_with(|| reason.clone());
+                    }
+                }
+            }
+            count
+        })
+        .collect()
+}
+
+/// The `bands` entry of `summary.json`: per model, the rule, its inputs and the points
+/// without a band.
+fn bands_json(scenario: &Scenario, counts: &[BandCount]) -> serde_json::Value {
+    let list: Vec<_> = counts
+        .iter()
+        .filter_map(|c| {
+            let m = scenario.models.iter().find(|m| m.name == c.model)?;
+            let u = m.uncertainty.as_ref()?;
+            let options: Vec<_> = u
+                .options
+                .iter()
+                .map(|o| {
+                    let mut entry = json!({
+                        "name": o.spec.name,
+                        "column": o.spec.column_name(),
+                        "value": json_number(o.value),
+                    });
+                    if let Some(map) = entry.as_object_mut() {
+                        match o.spread {
+                            Spread::StandardError(s) => {
+                                map.insert("standard_error".into(), json_number(s));
+                            }
+                            Spread::Range(low, high) => {
+                                map.insert("low".into(), json_number(low));
+                                map.insert("high".into(), json_number(high));
+                            }
+                        }
+                    }
+                    entry
+                })
+                .collect();
+            let mut entry = json!({
+                "model": m.name,
+                "rule": u.rule_name(),
+                "description": u.description(),
+                "options": options,
+                "perturbed_models_per_instance": u.perturbations().len(),
+                "points_without_band": c.points_without_band,
+                "first_reason_without_band": c.first_reason,
+                "fitted_file": u.fitted_file.as_ref().map(|(p, _)| p.display().to_string()),
+            });
+            if let (Some(map), BandRule::Linearised { correlation, quantile, degrees_of_freedom, form, .. }) =
+                (entry.as_object_mut(), &u.rule)
+            {
+                map.insert("level".into(), json!(0.95));
+                map.insert("quantile".into(), json_number(*quantile));
+                map.insert("degrees_of_freedom".into(), json!(degrees_of_freedom));
+                map.insert(
+                    "scale".into(),
+                    json!(match form {
+                        ResidualForm::Log => "log",
+                        ResidualForm::Linear => "linear",
+                    }),
+                );
+                map.insert(
+                    "correlation".into(),
+                    json!(correlation
+                        .iter()
+                        .map(|r| r.iter().map(|&x| json_number(x)).collect::<Vec<_>>())
+                        .collect::<Vec<_>>()),
+                );
+            }
+            Some(entry)
+        })
+        .collect();
+    json!(list)
 }
 
 #[cfg(test)]

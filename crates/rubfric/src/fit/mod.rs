@@ -22,8 +22,8 @@ pub use master_curve::{
     DEFAULT_PHASE_TOLERANCE_DEG,
 };
 pub use model_fit::{
-    fit_model, FreeParameter, FrictionObservation, ModelFit, ModelFitProblem, ParameterOutcome,
-    ResidualForm,
+    fit_model, linearised_band, student_t_975, CentralStep, FreeParameter, FrictionObservation,
+    ModelFit, ModelFitProblem, ParameterOutcome, ResidualForm,
 };
 pub use shift_fit::{fit_arrhenius, fit_wlf, ArrheniusFit, WlfFit};
 

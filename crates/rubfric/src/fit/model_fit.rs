@@ -237,22 +237,77 @@ impl ModelFit {
         })
         .map_err(|f| f.into_error("the fitted model", conditions))?;
         let t = student_t_975(self.degrees_of_freedom);
-        let n = self.values.len();
         Ok((0..conditions.len())
             .map(|k| {
-                let mut variance = 0.0;
-                for i in 0..n {
-                    for j in 0..n {
-                        variance += gradient[(k, i)] * self.covariance[i][j] * gradient[(k, j)];
-                    }
-                }
-                let half = t * variance.max(0.0).sqrt();
-                match self.form {
-                    ResidualForm::Log => (mu[k], mu[k] * (-half).exp(), mu[k] * half.exp()),
-                    ResidualForm::Linear => (mu[k], mu[k] - half, mu[k] + half),
-                }
+                let g: Vec<f64> = gradient.row(k).iter().copied().collect();
+                let (lower, upper) = linearised_band(mu[k], &g, &self.covariance, t, self.form);
+                (mu[k], lower, upper)
             })
             .collect())
+    }
+}
+
+/// The linearised band of a prediction `μ`: the half-width `quantile · √(gᵀ C g)` with
+/// `g` the gradient of `ln μ` ([`ResidualForm::Log`]: the band `μ e^(±half)` is then
+/// multiplicative) or of `μ` ([`ResidualForm::Linear`]: `μ ± half`) in the natural
+/// coordinates of the covariance `C`. Returns `(lower, upper)`. [`ModelFit::prediction_band`]
+/// and the sensitivity bands of a scenario (`scenario::band`) both use it.
+pub fn linearised_band(
+    mu: f64,
+    gradient: &[f64],
+    covariance: &[Vec<f64>],
+    quantile: f64,
+    form: ResidualForm,
+) -> (f64, f64) {
+    let n = gradient.len();
+    let mut variance = 0.0;
+    for i in 0..n {
+        for j in 0..n {
+            variance += gradient[i] * covariance[i][j] * gradient[j];
+        }
+    }
+    let half = quantile * variance.max(0.0).sqrt();
+    match form {
+        ResidualForm::Log => (mu * (-half).exp(), mu * half.exp()),
+        ResidualForm::Linear => (mu - half, mu + half),
+    }
+}
+
+/// One parameter's central difference in its natural coordinate `w` (`ln x` when
+/// `logarithmic`, else `x`), as the uncertainties and bands take it: the step
+/// [`CENTRAL_STEP`] (relative to the parameter's size for `x`), one-sided next to a
+/// bound of `(lo, hi)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CentralStep {
+    /// The parameter at `w − h` (or at `w` next to the lower bound).
+    pub minus: f64,
+    /// The parameter at `w + h` (or at `w` next to the upper bound).
+    pub plus: f64,
+    /// `w(plus) − w(minus)`: the derivative is `(f(plus) − f(minus)) / span`.
+    pub span: f64,
+}
+
+impl CentralStep {
+    /// The step of a parameter at `x` between the bounds `(lo, hi)`.
+    pub fn at(x: f64, (lo, hi): (f64, f64), logarithmic: bool) -> Self {
+        let (w, h) = if logarithmic {
+            (x.ln(), CENTRAL_STEP)
+        } else {
+            (x, CENTRAL_STEP * x.abs().max(1e-3 * (hi - lo).min(1.0)))
+        };
+        let at = |w: f64| if logarithmic { w.exp() } else { w };
+        let inside = |v: f64| v > lo && v < hi;
+        let (w_minus, w_plus) = match (inside(at(w - h)), inside(at(w + h))) {
+            (true, true) => (w - h, w + h),
+            (false, true) => (w, w + h),
+            (true, false) => (w - h, w),
+            (false, false) => (w - h / 100.0, w + h / 100.0),
+        };
+        Self {
+            minus: at(w_minus),
+            plus: at(w_plus),
+            span: w_plus - w_minus,
+        }
     }
 }
 
@@ -579,34 +634,17 @@ where
     let columns: Vec<Result<Vec<f64>, Failure>> = (0..n)
         .into_par_iter()
         .map(|j| {
-            let (lo, hi) = setup.bounds[j];
-            let log = setup.logarithmic[j];
-            let (w, h) = if log {
-                (x[j].ln(), CENTRAL_STEP)
-            } else {
-                (
-                    x[j],
-                    CENTRAL_STEP * x[j].abs().max(1e-3 * (hi - lo).min(1.0)),
-                )
-            };
-            let at = |w: f64| if log { w.exp() } else { w };
-            let inside = |v: f64| v > lo && v < hi;
-            let (w_minus, w_plus) = match (inside(at(w - h)), inside(at(w + h))) {
-                (true, true) => (w - h, w + h),
-                (false, true) => (w, w + h),
-                (true, false) => (w - h, w),
-                (false, false) => (w - h / 100.0, w + h / 100.0),
-            };
-            let eval = |wv: f64| {
+            let step = CentralStep::at(x[j], setup.bounds[j], setup.logarithmic[j]);
+            let eval = |xj: f64| {
                 let mut xs = x.to_vec();
-                xs[j] = at(wv);
+                xs[j] = xj;
                 predict(&xs).map(|mu| mu.into_iter().map(&f).collect::<Vec<f64>>())
             };
-            let (minus, plus) = (eval(w_minus)?, eval(w_plus)?);
+            let (minus, plus) = (eval(step.minus)?, eval(step.plus)?);
             Ok(plus
                 .iter()
                 .zip(&minus)
-                .map(|(p, m)| (p - m) / (w_plus - w_minus))
+                .map(|(p, m)| (p - m) / step.span)
                 .collect())
         })
         .collect();

@@ -1,6 +1,7 @@
 //! Scenario TOML files: parsing and validation (the schema is documented in
 //! [`crate::scenario`]).
 
+use super::band::{parse_uncertainty, Uncertainty};
 use crate::friction::{Catalog, ModelEntry, ModelOptions, OptionSpec, OptionValue};
 use crate::io::compound::resolve_compound_with;
 use crate::io::files::InputFiles;
@@ -139,6 +140,9 @@ pub struct ModelChoice {
     pub name: String,
     /// Fixed options from `[models.NAME]`.
     pub options: ModelOptions,
+    /// The uncertainty of some of those options (`[uncertainty.NAME]`), if any: the run
+    /// then draws the band of μ it implies ([`super::band`]).
+    pub uncertainty: Option<Uncertainty>,
 }
 
 /// One swept parameter: every value is run for every model that accepts the option.
@@ -214,6 +218,7 @@ struct ScenarioFile {
     conditions: Option<Spanned<ConditionsTable>>,
     models: Option<Spanned<BTreeMap<Spanned<String>, Spanned<OptionTable>>>>,
     sweep: Option<Spanned<BTreeMap<Spanned<String>, Spanned<toml::Value>>>>,
+    uncertainty: Option<Spanned<BTreeMap<Spanned<String>, Spanned<OptionTable>>>>,
     output: Option<Spanned<OutputTable>>,
 }
 
@@ -326,6 +331,14 @@ pub fn parse_scenario(
     let conditions = parse_conditions(text, file.conditions.as_ref())?;
     let mut models = parse_models(text, file.models.as_ref(), catalog)?;
     let sweep = parse_sweep(text, file.sweep.as_ref(), &mut models, catalog)?;
+    parse_uncertainty(
+        text,
+        file.uncertainty.as_ref(),
+        &mut models,
+        &sweep,
+        base,
+        catalog,
+    )?;
     let output = parse_output(text, file.output.as_ref(), base)?;
 
     Ok(Scenario {
@@ -570,6 +583,7 @@ fn parse_models(
             .map(|e| ModelChoice {
                 name: e.name.to_string(),
                 options: ModelOptions::new(),
+                uncertainty: None,
             })
             .collect());
     };
@@ -588,6 +602,7 @@ fn parse_models(
         out.push(ModelChoice {
             name: entry.name.to_string(),
             options,
+            uncertainty: None,
         });
     }
     if out.is_empty() {

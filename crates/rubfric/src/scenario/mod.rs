@@ -48,16 +48,18 @@
 //! inputs; [`plan::Plan::new`] prepares the models; [`plan::Plan::run`] computes the chunks
 //! on the current rayon pool; [`results::ResultsTable`] lays them out.
 
+pub mod band;
 pub mod file;
 pub mod plan;
 pub mod results;
 
+pub use band::{BandRule, Spread, UncertainOption, Uncertainty};
 pub use file::{
     load_scenario, parse_scenario, velocity_range, ConditionGrid, ImageFormat, ModelChoice,
     OutputSpec, PlotKind, Scenario, ScenarioError, SweepAxis,
 };
 pub use plan::{
-    Chunk, ChunkValues, Instance, Plan, PlanError, PlanSize, PointValues, RunError,
+    BandValues, Chunk, ChunkValues, Instance, Plan, PlanError, PlanSize, PointValues, RunError,
     POINTS_PER_SWEEP,
 };
 pub use results::{peaks, Peak, ResultsTable};

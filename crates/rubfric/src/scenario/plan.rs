@@ -21,6 +21,7 @@
 //! only to models of static friction (their catalog entry says so); the other models get
 //! one chunk per temperature and pressure.
 
+use super::band::Uncertainty;
 use super::file::{Scenario, SweepAxis};
 use crate::friction::{Catalog, CatalogError, ModelOptions, OptionValue};
 use crate::friction::{Conditions, FrictionModel, FrictionResult, PointResult, Sweep};
@@ -46,6 +47,16 @@ pub struct Instance {
     /// `true` for a model of static friction: it is run at every standstill time.
     pub static_friction: bool,
     prepared: Box<dyn FrictionModel>,
+    /// The uncertainty of its options and the perturbed models of its band, if it has one.
+    band: Option<InstanceBand>,
+}
+
+/// The band of an instance: the uncertainty and one prepared model per perturbation
+/// ([`Uncertainty::perturbations`] order).
+struct InstanceBand {
+    uncertainty: Uncertainty,
+    perturbations: Vec<Vec<f64>>,
+    models: Vec<Box<dyn FrictionModel>>,
 }
 
 impl Instance {
@@ -83,7 +94,73 @@ impl Instance {
             parameters,
             label,
             prepared,
+            band: None,
         })
+    }
+
+    /// The uncertainty of the instance's options, if it draws a band.
+    pub fn uncertainty(&self) -> Option<&Uncertainty> {
+        self.band.as_ref().map(|b| &b.uncertainty)
+    }
+
+    /// The band at each point of `sweep`, whose central values are `central` (module
+    /// [`super::band`]); `None` without an uncertainty. The perturbed models are evaluated
+    /// on the same sweep as the central one, in parallel, and combined in a fixed order.
+    pub fn evaluate_band(
+        &self,
+        sweep: &Sweep<'_>,
+        central: &[PointValues],
+    ) -> Option<Vec<BandValues>> {
+        let band = self.band.as_ref()?;
+        let perturbed: Vec<Vec<Result<f64, String>>> = band
+            .models
+            .par_iter()
+            .map(|m| {
+                let results = m.evaluate_sweep(sweep);
+                (0..sweep.velocities.len())
+                    .map(|k| match results.get(k) {
+                        Some(Ok(r)) if r.mu.is_finite() => Ok(r.mu),
+                        Some(Ok(r)) => Err(format!("mu = {}", r.mu)),
+                        Some(Err(e)) => Err(e.to_string()),
+                        None => Err("the model returned fewer results than velocities".into()),
+                    })
+                    .collect()
+            })
+            .collect();
+        Some(
+            central
+                .iter()
+                .enumerate()
+                .map(|(k, point)| {
+                    if !point.is_ok() {
+                        return BandValues::none();
+                    }
+                    let mut mu = Vec::with_capacity(perturbed.len());
+                    for (p, values) in perturbed.iter().enumerate() {
+                        match &values[k] {
+                            Ok(m) => mu.push(*m),
+                            Err(reason) => {
+                                return BandValues::missing(format!(
+                                    "no band: the model with {} gives no result here: {reason}",
+                                    band.uncertainty.describe(&band.perturbations[p])
+                                ))
+                            }
+                        }
+                    }
+                    match band.uncertainty.band_of(point.mu, &mu) {
+                        Ok((low, high)) if low.is_finite() && high.is_finite() => BandValues {
+                            low,
+                            high,
+                            status: None,
+                        },
+                        Ok((low, high)) => BandValues::missing(format!(
+                            "no band: its ends are not finite ({low}, {high})"
+                        )),
+                        Err(reason) => BandValues::missing(format!("no band: {reason}")),
+                    }
+                })
+                .collect(),
+        )
     }
 
     /// The prepared model.
@@ -256,11 +333,46 @@ impl PointValues {
     }
 }
 
+/// The band of μ at one point ([`super::band`]). A point without a central result has
+/// no band and no band status (its [`PointValues::status`] says why); a point where a
+/// perturbed model gives no result has no band and the reason in `status`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BandValues {
+    /// Lower end of the band; NaN where there is none.
+    pub low: f64,
+    /// Upper end of the band; NaN where there is none.
+    pub high: f64,
+    /// Why there is no band though the central model gives a result.
+    pub status: Option<String>,
+}
+
+impl BandValues {
+    /// No band, because the central model gives no result.
+    pub fn none() -> Self {
+        Self {
+            low: f64::NAN,
+            high: f64::NAN,
+            status: None,
+        }
+    }
+
+    /// No band, for `reason`.
+    pub fn missing(reason: impl Into<String>) -> Self {
+        Self {
+            low: f64::NAN,
+            high: f64::NAN,
+            status: Some(reason.into()),
+        }
+    }
+}
+
 /// The results of one chunk, one entry per velocity.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChunkValues {
     /// One per velocity, in velocity order.
     pub points: Vec<PointValues>,
+    /// The band at each point, for an instance with an uncertainty; `None` otherwise.
+    pub bands: Option<Vec<BandValues>>,
 }
 
 impl ChunkValues {
@@ -295,6 +407,9 @@ pub enum PlanError {
     /// A model could not be prepared.
     #[error(transparent)]
     Catalog(#[from] CatalogError),
+    /// A perturbed model of a band could not be prepared.
+    #[error("{0}")]
+    Band(String),
 }
 
 /// Why a run stopped before every chunk was done.
@@ -474,9 +589,65 @@ impl Plan {
             .par_iter()
             .map(|(name, options, _, _)| catalog.build(name, options, compound, surface))
             .collect();
+        // the perturbed models of every band, in instance order
+        let uncertainties: Vec<Option<&Uncertainty>> = wanted
+            .iter()
+            .map(|(name, ..)| {
+                scenario
+                    .models
+                    .iter()
+                    .find(|m| &m.name == name)
+                    .and_then(|m| m.uncertainty.as_ref())
+            })
+            .collect();
+        let perturbed: Vec<(usize, Vec<f64>, ModelOptions)> = wanted
+            .iter()
+            .zip(&uncertainties)
+            .enumerate()
+            .flat_map(|(i, ((_, options, _, _), u))| {
+                u.map(|u| u.perturbations()).unwrap_or_default().into_iter().map(
+                    move |values| {
+                        let mut o = options.clone();
+                        for (option, &x) in u.iter().flat_map(|u| &u.options).zip(&values) {
+                            o.set(option.spec.name, OptionValue::Number(x));
+                        }
+                        (i, values, o)
+                    },
+                )
+            })
+            .collect();
+        let built_perturbed: Vec<Result<Box<dyn FrictionModel>, CatalogError>> = perturbed
+            .par_iter()
+            .map(|(i, _, options)| catalog.build(&wanted[*i].0, options, compound, surface))
+            .collect();
+        let mut bands: Vec<Option<InstanceBand>> = uncertainties
+            .iter()
+            .map(|u| {
+                u.map(|u| InstanceBand {
+                    uncertainty: u.clone(),
+                    perturbations: Vec::new(),
+                    models: Vec::new(),
+                })
+            })
+            .collect();
+        for ((i, values, _), b) in perturbed.into_iter().zip(built_perturbed) {
+            let band = bands[i].as_mut().unwrap_or_else(|| unreachable!());
+            let model = b.map_err(|e| {
+                PlanError::Band(format!(
+                    "{}: uncertainty: the model with {} cannot be prepared: {e}",
+                    wanted[i].3,
+                    band.uncertainty.describe(&values)
+                ))
+            })?;
+            band.perturbations.push(values);
+            band.models.push(model);
+        }
         let mut instances = Vec::with_capacity(wanted.len());
-        for ((model, _, parameters, label), b) in wanted.into_iter().zip(built) {
-            instances.push(Instance::of(catalog, model, parameters, label, b?)?);
+        for (((model, _, parameters, label), b), band) in wanted.into_iter().zip(built).zip(bands)
+        {
+            let mut instance = Instance::of(catalog, model, parameters, label, b?)?;
+            instance.band = band;
+            instances.push(instance);
         }
         let c = &scenario.conditions;
         let mut chunks = Vec::new();
@@ -527,9 +698,10 @@ impl Plan {
             pressure: self.pressures[chunk.pressure],
             standstill_time: chunk.standstill.map(|s| self.standstill_times[s]),
         };
-        self.instances[chunk.instance]
-            .evaluate(&sweep)
-            .map(|points| ChunkValues { points })
+        let instance = &self.instances[chunk.instance];
+        let points = instance.evaluate(&sweep)?;
+        let bands = instance.evaluate_band(&sweep, &points);
+        Ok(ChunkValues { points, bands })
     }
 
     /// Computes the `pending` chunks on the current rayon pool (install a pool to choose

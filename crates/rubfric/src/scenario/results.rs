@@ -4,7 +4,10 @@
 //! the scenario has standstill times, one column per swept parameter (name with unit
 //! suffix, e.g. `q1_rad_per_m`), `mu`, one `mu_<contribution>` per contribution name of any
 //! model (in order of first appearance), `area_ratio`, then every diagnostic name of any
-//! model (in order of first appearance), and `status`. A cell a model does not have is
+//! model (in order of first appearance), and `status`. When a model of the run has an
+//! uncertainty (`[uncertainty.NAME]`, [`super::band`]), `mu_low` and `mu_high` (the band)
+//! follow `mu` and `band_status` (why a point has no band) follows `status`; a run
+//! without has neither. A cell a model does not have is
 //! empty; a point the model could not give has no numbers and the reason in `status`
 //! (empty for a result). Numbers are
 //! written in Rust's shortest round-trip form, so reading the file gives the computed `f64`
@@ -132,12 +135,21 @@ impl ResultsTable {
             columns.push("standstill_time_s".into());
         }
         columns.extend(plan.sweep.iter().map(|a| a.spec.column_name()));
+        let mu_column = columns.len();
         columns.extend(value_columns(&contributions, &diagnostics));
+        let with_band = plan.instances.iter().any(|i| i.uncertainty().is_some());
+        if with_band {
+            columns.splice(
+                mu_column + 1..mu_column + 1,
+                ["mu_low".to_string(), "mu_high".to_string()],
+            );
+            columns.push("band_status".into());
+        }
 
         let mut rows = Vec::with_capacity(plan.point_count());
         for (chunk, values) in plan.chunks.iter().zip(chunks) {
             let instance = &plan.instances[chunk.instance];
-            for (&v, point) in plan.velocities.iter().zip(&values.points) {
+            for (k, (&v, point)) in plan.velocities.iter().zip(&values.points).enumerate() {
                 let mut row = vec![
                     Cell::Text(instance.model.clone()),
                     Cell::Number(v),
@@ -157,6 +169,17 @@ impl ResultsTable {
                     Some(other) => Cell::Text(other.to_string()),
                 }));
                 row.extend(point_cells(instance, &contributions, &diagnostics, point));
+                if with_band {
+                    let band = values.bands.as_ref().map(|b| &b[k]);
+                    let (low, high) = band.map_or((Cell::Empty, Cell::Empty), |b| {
+                        (number(b.low), number(b.high))
+                    });
+                    row.splice(mu_column + 1..mu_column + 1, [low, high]);
+                    row.push(match band.and_then(|b| b.status.as_ref()) {
+                        Some(reason) => Cell::Text(reason.clone()),
+                        None => Cell::Empty,
+                    });
+                }
                 rows.push(row);
             }
         }

@@ -15,7 +15,10 @@
 //! that does not match (truncated, edited, of other inputs) is ignored and its chunk
 //! recomputed. Values are stored as the hexadecimal bits of each `f64`, so a resumed run
 //! gives the same `results.csv`, byte for byte, as an uninterrupted one; a point without a
-//! result is a line `! REASON` (the reason on one line).
+//! result is a line `! REASON` (the reason on one line). A chunk of a model with an
+//! uncertainty adds a line `bands` and one line per point: the bits of `mu_low` and
+//! `mu_high` (NaN where the central point has no result), or `! REASON` where a perturbed
+//! model has none.
 //!
 //! The manifest lists, as `output PATH` lines, the files of the run directory that rubfric
 //! wrote: `--force` replaces exactly those, and nothing else in the directory is touched.
@@ -24,7 +27,7 @@
 
 use crate::error::{fail, CliResult, Context};
 use crate::output::write_atomic;
-use rubfric::scenario::{ChunkValues, Plan, PointValues};
+use rubfric::scenario::{BandValues, ChunkValues, Plan, PointValues};
 use std::path::{Path, PathBuf};
 
 /// Name of the journal folder inside the run directory.
@@ -235,6 +238,22 @@ impl Journal {
             text.push_str(&hex.join(" "));
             text.push('\n');
         }
+        if let Some(bands) = &values.bands {
+            text.push_str("bands\n");
+            for b in bands {
+                match &b.status {
+                    Some(reason) => {
+                        let one_line: Vec<&str> = reason.split_whitespace().collect();
+                        text.push_str(&format!("! {}\n", one_line.join(" ")));
+                    }
+                    None => text.push_str(&format!(
+                        "{:016x} {:016x}\n",
+                        b.low.to_bits(),
+                        b.high.to_bits()
+                    )),
+                }
+            }
+        }
         text.push_str(&format!(
             "checksum {:016x}\nend\n",
             fnv1a(&[text.as_bytes()])
@@ -296,10 +315,34 @@ impl Journal {
                 status: None,
             });
         }
+        let bands = match instance.uncertainty() {
+            None => None,
+            Some(_) => {
+                if lines.next()? != "bands" {
+                    return None;
+                }
+                let mut bands = Vec::with_capacity(points.len());
+                for _ in 0..points.len() {
+                    let line = lines.next()?;
+                    if let Some(reason) = line.strip_prefix("! ") {
+                        bands.push(BandValues::missing(reason));
+                        continue;
+                    }
+                    let (low, high) = line.split_once(' ')?;
+                    let bits = |h: &str| u64::from_str_radix(h, 16).ok().map(f64::from_bits);
+                    bands.push(BandValues {
+                        low: bits(low)?,
+                        high: bits(high)?,
+                        status: None,
+                    });
+                }
+                Some(bands)
+            }
+        };
         lines
             .next()?
             .starts_with("checksum ")
-            .then_some(ChunkValues { points })
+            .then_some(ChunkValues { points, bands })
     }
 
     /// Removes the chunk files (after the final outputs are written).

@@ -432,6 +432,7 @@ impl Data<'_> {
             } => {
                 let inst = &self.plan.instances[instance];
                 let mut curves = Vec::new();
+                let mut bands = Vec::new();
                 let mut legend = Legend::new();
                 for t in 0..self.plan.temperatures.len() {
                     let c = &self.values[self.chunk_index(instance, t, pressure, standstill)];
@@ -455,6 +456,9 @@ impl Data<'_> {
                         });
                     }
                     legend.push((celsius_label(self.plan.temperatures[t]), col, None));
+                    if let Some(b) = band_of(v, c) {
+                        bands.push((b, col));
+                    }
                 }
                 if !inst.contribution_names.is_empty() {
                     legend.push(("total μ".into(), BLACK, None));
@@ -462,8 +466,11 @@ impl Data<'_> {
                         legend.push((format!("μ {name}"), BLACK, DASHES[(k + 1) % DASHES.len()]));
                     }
                 }
+                if let Some(u) = inst.uncertainty() {
+                    legend.push((band_legend(u), RGBColor(170, 170, 170), None));
+                }
                 let plot = with_legend(&body, &legend)?;
-                linear_mu_chart(&plot, v, &curves, "friction coefficient μ")
+                linear_mu_chart(&plot, v, &curves, &bands, "friction coefficient μ")
             }
             FigureKind::Comparison {
                 pressure,
@@ -489,8 +496,12 @@ impl Data<'_> {
                 let panels = plot.split_evenly((rows, cols));
                 for (t, panel) in panels.iter().enumerate().take(n) {
                     let mut curves = Vec::new();
+                    let mut bands = Vec::new();
                     for i in 0..self.plan.instances.len() {
                         let c = &self.values[self.chunk_index(i, t, pressure, standstill)];
+                        if let Some(b) = band_of(v, c) {
+                            bands.push((b, colour(i)));
+                        }
                         curves.push(Curve {
                             points: v.iter().zip(&c.points).map(|(&v, p)| (v, p.mu)).collect(),
                             colour: colour(i),
@@ -502,7 +513,7 @@ impl Data<'_> {
                         &format!("T = {}", celsius_label(self.plan.temperatures[t])),
                         (FONT, 20).into_font(),
                     )?;
-                    linear_mu_chart(&panel, v, &curves, "μ")?;
+                    linear_mu_chart(&panel, v, &curves, &bands, "μ")?;
                 }
                 Ok(())
             }
@@ -789,24 +800,80 @@ where
     Ok(plot)
 }
 
+/// The band of a chunk as `(v, low, high)` per velocity (NaN where a point has none), if
+/// its instance has one.
+fn band_of(v: &[f64], c: &ChunkValues) -> Option<Vec<(f64, f64, f64)>> {
+    let bands = c.bands.as_ref()?;
+    Some(
+        v.iter()
+            .zip(bands)
+            .map(|(&v, b)| (v, b.low, b.high))
+            .collect(),
+    )
+}
+
+/// The legend line of a shaded band.
+fn band_legend(u: &rubfric::scenario::Uncertainty) -> String {
+    match u.rule {
+        rubfric::scenario::BandRule::Linearised { .. } => "band: 95 % (linearised)".into(),
+        rubfric::scenario::BandRule::Envelope => "band: envelope of ranges".into(),
+    }
+}
+
+/// Draws each band as shaded polygons, one per run of consecutive points that have a
+/// band (a point without one leaves a gap rather than a guessed edge).
+fn draw_bands<'a, DB: DrawingBackend + 'a, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    bands: &[(Vec<(f64, f64, f64)>, RGBColor)],
+) -> DrawResult
+where
+    DB::ErrorType: 'static,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    for (band, colour) in bands {
+        let runs = band.split(|q| !(q.1.is_finite() && q.2.is_finite()));
+        for run in runs.filter(|r| r.len() >= 2) {
+            let outline: Vec<(f64, f64)> = run
+                .iter()
+                .map(|q| (q.0, q.2))
+                .chain(run.iter().rev().map(|q| (q.0, q.1)))
+                .collect();
+            chart.draw_series(std::iter::once(Polygon::new(
+                outline,
+                colour.mix(0.2).filled(),
+            )))?;
+        }
+    }
+    Ok(())
+}
+
 fn linear_mu_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     v: &[f64],
     curves: &[Curve],
+    bands: &[(Vec<(f64, f64, f64)>, RGBColor)],
     y_desc: &str,
 ) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
     let (vlo, vhi) = log_range(v.iter().copied()).unwrap_or((1e-6, 10.0));
+    let band_ends = || {
+        bands
+            .iter()
+            .flat_map(|(b, _)| b.iter().flat_map(|q| [q.1, q.2]))
+    };
     let ymax = curves
         .iter()
         .flat_map(|c| c.points.iter().map(|p| p.1))
+        .chain(band_ends())
         .filter(|y| y.is_finite())
         .fold(0.0, f64::max);
     let ymin = curves
         .iter()
         .flat_map(|c| c.points.iter().map(|p| p.1))
+        .chain(band_ends())
         .filter(|y| y.is_finite())
         .fold(0.0, f64::min);
     let ymax = if ymax > ymin { ymax * 1.08 } else { ymin + 1.0 };
@@ -827,6 +894,7 @@ where
         .light_line_style(BLACK.mix(0.05))
         .bold_line_style(BLACK.mix(0.15))
         .draw()?;
+    draw_bands(&mut chart, bands)?;
     draw_curves(&mut chart, curves)
 }
 

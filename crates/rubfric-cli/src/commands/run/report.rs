@@ -18,6 +18,7 @@ pub fn html(
     plan: &Plan,
     peaks: &[Peak],
     failures: &[super::Failure],
+    bands: &[super::BandCount],
     figures: &[(String, String)],
 ) -> String {
     let title = scenario
@@ -116,7 +117,31 @@ pub fn html(
             ),
         ));
     }
-    s.push_str("</table>\n<h2>Peak friction</h2>\n<table>\n<tr><th class=\"l\">model</th><th>T</th><th>p</th>");
+    s.push_str("</table>\n");
+    if !bands.is_empty() {
+        s.push_str("<h2>Sensitivity bands</h2>\n<p>The μ(v) plots shade the band of μ that the uncertainty of these options implies; <a href=\"results.csv\">results.csv</a> has it as <code>mu_low</code>, <code>mu_high</code> (and <code>band_status</code> where a point has none).</p>\n<table>\n<tr><th class=\"l\">model</th><th class=\"l\">band</th><th>points without band</th></tr>\n");
+        for b in bands {
+            let description = scenario
+                .models
+                .iter()
+                .find(|m| m.name == b.model)
+                .and_then(|m| m.uncertainty.as_ref())
+                .map(|u| u.description())
+                .unwrap_or_default();
+            s.push_str(&format!(
+                "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td>{}{}</td></tr>\n",
+                escape(&b.model),
+                escape(&description),
+                b.points_without_band,
+                b.first_reason
+                    .as_ref()
+                    .map(|r| format!(" (e.g. {})", escape(r)))
+                    .unwrap_or_default()
+            ));
+        }
+        s.push_str("</table>\n");
+    }
+    s.push_str("<h2>Peak friction</h2>\n<table>\n<tr><th class=\"l\">model</th><th>T</th><th>p</th>");
     let standstill = !plan.standstill_times.is_empty();
     if standstill {
         s.push_str("<th>standstill (s)</th>");
