@@ -1439,6 +1439,117 @@ q1 = ["1e5 1/m", "1e7 1/m"]
         assert!(out.lines[0].contains("already complete"), "{:?}", out.lines);
     }
 
+    const BAND_SCENARIO: &str = r#"
+title = "band test"
+compound = "builtin:sbr_tread"
+[surface]
+kluppel = { fractal_dimension = 2.14, xi_perp = "0.81 mm", xi_par = "3.87 mm" }
+[conditions]
+velocities = "1e-6 m/s:10 m/s:36"
+temperatures = ["0 C", "20 C", "40 C", "60 C"]
+pressures = ["0.1 MPa", "0.3 MPa"]
+[models.closed-form]
+q1 = "1e6 1/m"
+[uncertainty.closed-form]
+from = "fit.toml"
+[output]
+formats = ["svg"]
+"#;
+
+    const FITTED: &str = "[models.closed-form]\nq1 = \"1000000.0 1/m\"\n[fit]\nresiduals = \"log\"\ndegrees_of_freedom = 10\ncorrelation_order = [\"q1\"]\n[fit.standard_errors]\nq1 = \"200000.0 1/m\"\n[fit.correlation]\nq1 = [1.0]\n";
+
+    /// A run with a band: `--resume` after an interruption gives the uninterrupted run's
+    /// files; the band is in results.csv (the closed form's μ = h + a with h ∝ q1^0.1, so
+    /// ∂ln μ/∂ln q1 = 0.1 h/μ), summary.json, the plots and the report; a changed fitted
+    /// file is a changed input.
+    #[test]
+    fn a_run_with_a_band_resumes_to_the_uninterrupted_result() {
+        let s = setup(BAND_SCENARIO);
+        std::fs::write(s.root.join("fit.toml"), FITTED).unwrap();
+        go(&args(&s, "reference"), &Hooks::default()).unwrap();
+        let interrupted = args(&s, "run");
+        go(
+            &interrupted,
+            &Hooks {
+                progress: false,
+                cancel_after: Some(3),
+                ..Hooks::default()
+            },
+        )
+        .unwrap_err();
+        let mut resume = interrupted.clone();
+        resume.resume = true;
+        let out = go(&resume, &Hooks::default()).unwrap();
+        assert!(
+            out.lines.iter().any(|l| l.contains("chunks from the journal"))
+                && out.lines.iter().any(|l| l.starts_with("band ")),
+            "{:?}",
+            out.lines
+        );
+        let csv = read(s.root.join("run/results.csv"));
+        assert_eq!(csv, read(s.root.join("reference/results.csv")));
+        let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        assert_eq!(&header[4..7], ["mu", "mu_low", "mu_high"]);
+        assert_eq!(header.last(), Some(&"band_status"));
+        // the band against its closed form: t(10) · 0.2 · 0.1 h/μ in ln μ
+        let t = rubfric::fit::student_t_975(10);
+        for line in csv.lines().skip(1) {
+            let cells: Vec<&str> = line.split(',').collect();
+            let number = |i: usize| cells[i].parse::<f64>().unwrap();
+            let (mu, low, high, h) = (number(4), number(5), number(6), number(7));
+            let half = t * 0.2 * 0.1 * h / mu;
+            assert!(
+                (low - mu * (-half).exp()).abs() <= 1e-7 * mu
+                    && (high - mu * half.exp()).abs() <= 1e-7 * mu,
+                "{line}"
+            );
+        }
+        let summary: serde_json::Value =
+            serde_json::from_str(&read(s.root.join("run/summary.json"))).unwrap();
+        let band = &summary["bands"][0];
+        assert_eq!(band["rule"], "linearised");
+        assert_eq!(band["degrees_of_freedom"], 10);
+        assert_eq!(band["options"][0]["standard_error"], 2e5);
+        assert_eq!(band["points_without_band"], 0);
+        assert!(read(s.root.join("run/index.html")).contains("Sensitivity bands"));
+        let svg = read(s.root.join("run/plots/mu_velocity-closed-form-0.1_MPa.svg"));
+        assert!(svg.contains("<polygon"), "the band is shaded");
+        // a run without the band: no band columns, no polygon, no bands in the summary
+        std::fs::write(
+            &s.scenario,
+            BAND_SCENARIO.replace("[uncertainty.closed-form]\nfrom = \"fit.toml\"\n", ""),
+        )
+        .unwrap();
+        go(&args(&s, "plain"), &Hooks::default()).unwrap();
+        let plain = read(s.root.join("plain/results.csv"));
+        assert!(!plain.contains("mu_low"));
+        assert!(!read(s.root.join("plain/summary.json")).contains("\"bands\""));
+        assert!(!read(s.root.join("plain/plots/mu_velocity-closed-form-0.1_MPa.svg")).contains("<polygon"));
+        // the central mu is the plain run's, bit for bit
+        let mu = |text: &str| -> Vec<String> {
+            text.lines().map(|l| l.split(',').nth(4).unwrap().to_string()).collect()
+        };
+        assert_eq!(mu(&csv)[1..], mu(&plain)[1..]);
+
+        // an interrupted run whose fitted file changes is not resumed
+        std::fs::write(&s.scenario, BAND_SCENARIO).unwrap();
+        let again = args(&s, "again");
+        go(
+            &again,
+            &Hooks {
+                progress: false,
+                cancel_after: Some(2),
+                ..Hooks::default()
+            },
+        )
+        .unwrap_err();
+        std::fs::write(s.root.join("fit.toml"), FITTED.replace("200000.0", "300000.0")).unwrap();
+        let mut resume = again.clone();
+        resume.resume = true;
+        let e = go(&resume, &Hooks::default()).unwrap_err().to_string();
+        assert!(e.contains("cannot resume"), "{e}");
+    }
+
     #[test]
     fn resume_refuses_other_inputs() {
         let s = setup(SCENARIO);

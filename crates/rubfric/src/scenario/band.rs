@@ -282,9 +282,9 @@ impl Uncertainty {
 fn shown_option(spec: &OptionSpec, x: f64) -> String {
     match spec.kind {
         OptionKind::Quantity(kind) if !kind.si_unit().is_empty() => {
-            format!("{x:e} {}", kind.si_unit())
+            format!("{} {}", units::shown(&x), kind.si_unit())
         }
-        _ => format!("{x:e}"),
+        _ => units::shown(&x),
     }
 }
 
@@ -931,3 +931,7 @@ fn parse_fitted(
     check_correlation(&rows).map_err(|m| error_at(text, "fit.correlation", correlation, m))?;
     Ok((options, rows, *dof.get_ref() as usize, form))
 }
+
+#[cfg(test)]
+#[path = "band_tests.rs"]
+mod tests;

@@ -30,6 +30,15 @@
 //! [sweep]                                  # optional: the cartesian product is run for
 //! q1 = ["1e5 1/m", "1e6 1/m", "1e7 1/m"]   # every model that has the option
 //!
+//! [uncertainty.persson]                    # optional: the band of mu it implies is drawn
+//! from = "fitted.toml"                     # a `rubfric fit --out` file's standard errors and
+//!                                          # correlation (the values must be [models.persson]'s)
+//! # or standard errors of options given in [models.NAME] (units of the option, or "10 %"):
+//! # q1 = { standard_error = "2e4 1/m" }
+//! # correlation = [[1, 0.3], [0.3, 1]]     # optional, rows in the order of the options above
+//! # or ranges (the envelope over the corners):
+//! # q1 = ["1e5 1/m", "3e5 1/m"]            # or q1 = { plus_minus = "20 %" }
+//!
 //! [output]                                 # optional
 //! directory = "rubfric-out"                # relative to this file; --out overrides
 //! plots = ["mu_velocity", "area_ratio", "comparison", "map"]   # default; also "map_pressure"
@@ -37,7 +46,8 @@
 //! report = true                            # index.html (default: true)
 //! ```
 //!
-//! Every key is checked: an unknown key, a wrong type, a value with the wrong unit, a bare
+//! See [`band`] for the rules of the bands. Every key is checked: an unknown key, a wrong
+//! type, a value with the wrong unit, a bare
 //! temperature, an empty list or range, an unknown model or option and a missing file are
 //! errors naming the key and its line (the caller adds the file).
 //!
