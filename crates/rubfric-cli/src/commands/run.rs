@@ -26,9 +26,9 @@ use crate::output::{json_number, write_atomic};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use journal::{chunk_bytes, fnv1a, Journal, Manifest, RunLock, RunState};
+use rubfric::fit::ResidualForm;
 use rubfric::friction::{Catalog, OptionValue};
 use rubfric::io::files::{InputFile, InputFiles};
-use rubfric::fit::ResidualForm;
 use rubfric::scenario::{
     parse_scenario, peaks, BandRule, ChunkValues, ImageFormat, Plan, PlanSize, ResultsTable,
     RunError, Scenario, Spread,
@@ -754,14 +754,7 @@ fn write_outputs(
     };
     let (wall_seconds, threads, resumed) = (timing.wall_seconds, timing.threads, timing.resumed);
     let summary = summary_json(
-        scenario,
-        source,
-        plan,
-        &peak_list,
-        &failures,
-        &files,
-        timing,
-        &band_list,
+        scenario, source, plan, &peak_list, &failures, &files, timing, &band_list,
     );
     let mut summary_text =
         serde_json::to_string_pretty(&summary).map_err(|e| CliError(e.to_string()))?;
@@ -1154,7 +1147,11 @@ pub(crate) struct BandCount {
 }
 
 /// One [`BandCount`] per model with an uncertainty, in scenario order.
-pub(crate) fn band_counts(scenario: &Scenario, plan: &Plan, values: &[ChunkValues]) -> Vec<BandCount> {
+pub(crate) fn band_counts(
+    scenario: &Scenario,
+    plan: &Plan,
+    values: &[ChunkValues],
+) -> Vec<BandCount> {
     scenario
         .models
         .iter()
@@ -1222,8 +1219,16 @@ fn bands_json(scenario: &Scenario, counts: &[BandCount]) -> serde_json::Value {
                 "first_reason_without_band": c.first_reason,
                 "fitted_file": u.fitted_file.as_ref().map(|(p, _)| p.display().to_string()),
             });
-            if let (Some(map), BandRule::Linearised { correlation, quantile, degrees_of_freedom, form, .. }) =
-                (entry.as_object_mut(), &u.rule)
+            if let (
+                Some(map),
+                BandRule::Linearised {
+                    correlation,
+                    quantile,
+                    degrees_of_freedom,
+                    form,
+                    ..
+                },
+            ) = (entry.as_object_mut(), &u.rule)
             {
                 map.insert("level".into(), json!(0.95));
                 map.insert("quantile".into(), json_number(*quantile));
@@ -1481,7 +1486,9 @@ formats = ["svg"]
         resume.resume = true;
         let out = go(&resume, &Hooks::default()).unwrap();
         assert!(
-            out.lines.iter().any(|l| l.contains("chunks from the journal"))
+            out.lines
+                .iter()
+                .any(|l| l.contains("chunks from the journal"))
                 && out.lines.iter().any(|l| l.starts_with("band ")),
             "{:?}",
             out.lines
@@ -1524,10 +1531,16 @@ formats = ["svg"]
         let plain = read(s.root.join("plain/results.csv"));
         assert!(!plain.contains("mu_low"));
         assert!(!read(s.root.join("plain/summary.json")).contains("\"bands\""));
-        assert!(!read(s.root.join("plain/plots/mu_velocity-closed-form-0.1_MPa.svg")).contains("<polygon"));
+        assert!(!read(
+            s.root
+                .join("plain/plots/mu_velocity-closed-form-0.1_MPa.svg")
+        )
+        .contains("<polygon"));
         // the central mu is the plain run's, bit for bit
         let mu = |text: &str| -> Vec<String> {
-            text.lines().map(|l| l.split(',').nth(4).unwrap().to_string()).collect()
+            text.lines()
+                .map(|l| l.split(',').nth(4).unwrap().to_string())
+                .collect()
         };
         assert_eq!(mu(&csv)[1..], mu(&plain)[1..]);
 
@@ -1543,7 +1556,11 @@ formats = ["svg"]
             },
         )
         .unwrap_err();
-        std::fs::write(s.root.join("fit.toml"), FITTED.replace("200000.0", "300000.0")).unwrap();
+        std::fs::write(
+            s.root.join("fit.toml"),
+            FITTED.replace("200000.0", "300000.0"),
+        )
+        .unwrap();
         let mut resume = again.clone();
         resume.resume = true;
         let e = go(&resume, &Hooks::default()).unwrap_err().to_string();

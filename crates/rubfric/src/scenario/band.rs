@@ -184,8 +184,7 @@ impl Uncertainty {
                     ResidualForm::Linear => m,
                 };
                 if *form == ResidualForm::Log {
-                    if let Some(m) = std::iter::once(&mu).chain(perturbed).find(|m| !(**m > 0.0))
-                    {
+                    if let Some(m) = std::iter::once(&mu).chain(perturbed).find(|m| !(**m > 0.0)) {
                         return Err(format!(
                             "mu = {m} is not positive, so the band in ln mu is not defined"
                         ));
@@ -247,7 +246,11 @@ impl Uncertainty {
                 ..
             } => format!(
                 "linearised 95 % band ({} = {quantile:.4}{}, in {}) from {}: {}",
-                if degrees_of_freedom.is_some() { "t" } else { "z" },
+                if degrees_of_freedom.is_some() {
+                    "t"
+                } else {
+                    "z"
+                },
                 degrees_of_freedom
                     .map(|d| format!(" for {d} degrees of freedom"))
                     .unwrap_or_default(),
@@ -436,16 +439,15 @@ fn parse_model(
                 let fitted_text = crate::io::text::read_text(&resolved).map_err(|e| {
                     error_at(text, &full, value, format!("{}: {e}", resolved.display()))
                 })?;
-                let parsed =
-                    parse_fitted(&fitted_text, choice, entry, sweep).map_err(|e| {
-                        error_at(text, &full, value, format!("{}: {e}", resolved.display()))
-                    })?;
+                let parsed = parse_fitted(&fitted_text, choice, entry, sweep).map_err(|e| {
+                    error_at(text, &full, value, format!("{}: {e}", resolved.display()))
+                })?;
                 fitted = Some(parsed);
                 fitted_file = Some((resolved, fitted_text));
             }
             "correlation" => {
-                let rows = number_matrix(value.get_ref())
-                    .map_err(|m| error_at(text, &full, value, m))?;
+                let rows =
+                    number_matrix(value.get_ref()).map_err(|m| error_at(text, &full, value, m))?;
                 correlation = Some((value, rows));
             }
             name => {
@@ -513,9 +515,8 @@ fn parse_model(
                     ),
                 ));
             }
-            check_correlation(&rows).map_err(|m| {
-                error_at(text, &format!("{model_key}.correlation"), at, m)
-            })?;
+            check_correlation(&rows)
+                .map_err(|m| error_at(text, &format!("{model_key}.correlation"), at, m))?;
             rows
         }
         None => identity(n_given),
@@ -570,7 +571,11 @@ fn parse_model(
         })
         .collect();
     let covariance = (0..n)
-        .map(|i| (0..n).map(|j| rho[i][j] * sigma_w[i] * sigma_w[j]).collect())
+        .map(|i| {
+            (0..n)
+                .map(|j| rho[i][j] * sigma_w[i] * sigma_w[j])
+                .collect()
+        })
         .collect();
     Ok(Uncertainty {
         options,
@@ -773,7 +778,11 @@ fn parse_fitted(
         .iter()
         .find(|(k, _)| k.get_ref() == &choice.name);
     let Some((_, fitted_options)) = fitted_model else {
-        let names: Vec<&str> = models.get_ref().keys().map(|k| k.get_ref().as_str()).collect();
+        let names: Vec<&str> = models
+            .get_ref()
+            .keys()
+            .map(|k| k.get_ref().as_str())
+            .collect();
         return Err(error_at(
             text,
             "models",
@@ -827,8 +836,8 @@ fn parse_fitted(
     for name in order.get_ref() {
         let n = name.get_ref().as_str();
         let key = format!("fit.correlation_order ('{n}')");
-        let (spec, central) = uncertain_option(entry, choice, sweep, n)
-            .map_err(|m| error_at(text, &key, name, m))?;
+        let (spec, central) =
+            uncertain_option(entry, choice, sweep, n).map_err(|m| error_at(text, &key, name, m))?;
         let fitted_value = fitted_options
             .get_ref()
             .iter()

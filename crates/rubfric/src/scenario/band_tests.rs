@@ -98,9 +98,7 @@ fn toy_covariance_band_is_the_analytic_propagation() {
 
 #[test]
 fn central_mu_is_the_run_without_uncertainty_bit_for_bit() {
-    let (plan, values) = run(&format!(
-        "{TOY}[uncertainty.toy]\namplitude = [0.6, 0.9]\n"
-    ));
+    let (plan, values) = run(&format!("{TOY}[uncertainty.toy]\namplitude = [0.6, 0.9]\n"));
     let (plain_plan, plain) = run(TOY);
     let with = ResultsTable::new(&plan, &values);
     let without = ResultsTable::new(&plain_plan, &plain);
@@ -119,13 +117,18 @@ fn central_mu_is_the_run_without_uncertainty_bit_for_bit() {
 #[test]
 fn range_band_on_a_monotone_option_is_mu_at_the_ends() {
     // μ rises with the amplitude: the envelope is μ at a = 0.6 and at a = 0.9, bit for bit
-    let (plan, values) = run(&format!(
-        "{TOY}[uncertainty.toy]\namplitude = [0.6, 0.9]\n"
-    ));
+    let (plan, values) = run(&format!("{TOY}[uncertainty.toy]\namplitude = [0.6, 0.9]\n"));
     let (_, low) = run(&TOY.replace("amplitude = 0.8", "amplitude = 0.6"));
     let (_, high) = run(&TOY.replace("amplitude = 0.8", "amplitude = 0.9"));
     for ((v, lo), hi) in values.iter().zip(&low).zip(&high) {
-        for ((b, l), h) in v.bands.as_ref().unwrap().iter().zip(&lo.points).zip(&hi.points) {
+        for ((b, l), h) in v
+            .bands
+            .as_ref()
+            .unwrap()
+            .iter()
+            .zip(&lo.points)
+            .zip(&hi.points)
+        {
             assert_eq!((b.low, b.high), (l.mu, h.mu));
         }
     }
@@ -135,7 +138,10 @@ fn range_band_on_a_monotone_option_is_mu_at_the_ends() {
     ));
     let (_, lo) = run(&TOY.replace("amplitude = 0.8", "amplitude = 0.7000000000000001"));
     assert_eq!(pm[0].bands.as_ref().unwrap()[3].low, lo[0].points[3].mu);
-    assert_eq!(plan.instances[0].uncertainty().unwrap().rule, BandRule::Envelope);
+    assert_eq!(
+        plan.instances[0].uncertainty().unwrap().rule,
+        BandRule::Envelope
+    );
 }
 
 #[test]
@@ -247,7 +253,10 @@ fn a_point_where_a_perturbed_model_fails_has_no_band_and_says_why() {
     let (plan, values) = run_on(&scenario, &catalog, 2);
     let bands = values[0].bands.as_ref().unwrap();
     // 0.1 m/s: every corner gives a result: [0.305, 0.32]
-    assert_eq!((bands[0].low, bands[0].high), (0.3 + 0.01 * 0.5, 0.3 + 0.01 * 2.0));
+    assert_eq!(
+        (bands[0].low, bands[0].high),
+        (0.3 + 0.01 * 0.5, 0.3 + 0.01 * 2.0)
+    );
     // 0.7 m/s: the central model gives 0.31, the lower corner none
     assert!(values[0].points[1].is_ok());
     assert!(bands[1].low.is_nan() && bands[1].high.is_nan());
@@ -398,8 +407,14 @@ fn fitted_file(model: &str, fixed: &str, fit: &crate::fit::ModelFit, entry: &Mod
     for (i, name) in fit.names.iter().enumerate() {
         let spec = entry.option(name).unwrap();
         let (x, se) = fit.estimate(name).unwrap();
-        models.push_str(&format!("{name} = {}\n", spec.to_toml(&OptionValue::Number(x))));
-        errors.push_str(&format!("{name} = {}\n", spec.to_toml(&OptionValue::Number(se))));
+        models.push_str(&format!(
+            "{name} = {}\n",
+            spec.to_toml(&OptionValue::Number(x))
+        ));
+        errors.push_str(&format!(
+            "{name} = {}\n",
+            spec.to_toml(&OptionValue::Number(se))
+        ));
         let row: Vec<String> = fit.correlation[i]
             .iter()
             .map(|c| format!("{:?}", c.unwrap()))

@@ -605,15 +605,16 @@ impl Plan {
             .zip(&uncertainties)
             .enumerate()
             .flat_map(|(i, ((_, options, _, _), u))| {
-                u.map(|u| u.perturbations()).unwrap_or_default().into_iter().map(
-                    move |values| {
+                u.map(|u| u.perturbations())
+                    .unwrap_or_default()
+                    .into_iter()
+                    .map(move |values| {
                         let mut o = options.clone();
                         for (option, &x) in u.iter().flat_map(|u| &u.options).zip(&values) {
                             o.set(option.spec.name, OptionValue::Number(x));
                         }
                         (i, values, o)
-                    },
-                )
+                    })
             })
             .collect();
         let built_perturbed: Vec<Result<Box<dyn FrictionModel>, CatalogError>> = perturbed
@@ -643,8 +644,7 @@ impl Plan {
             band.models.push(model);
         }
         let mut instances = Vec::with_capacity(wanted.len());
-        for (((model, _, parameters, label), b), band) in wanted.into_iter().zip(built).zip(bands)
-        {
+        for (((model, _, parameters, label), b), band) in wanted.into_iter().zip(built).zip(bands) {
             let mut instance = Instance::of(catalog, model, parameters, label, b?)?;
             instance.band = band;
             instances.push(instance);

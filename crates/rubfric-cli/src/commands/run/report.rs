@@ -141,7 +141,9 @@ pub fn html(
         }
         s.push_str("</table>\n");
     }
-    s.push_str("<h2>Peak friction</h2>\n<table>\n<tr><th class=\"l\">model</th><th>T</th><th>p</th>");
+    s.push_str(
+        "<h2>Peak friction</h2>\n<table>\n<tr><th class=\"l\">model</th><th>T</th><th>p</th>",
+    );
     let standstill = !plan.standstill_times.is_empty();
     if standstill {
         s.push_str("<th>standstill (s)</th>");
