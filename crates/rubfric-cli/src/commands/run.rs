@@ -753,9 +753,12 @@ fn write_outputs(
         ..timing
     };
     let (wall_seconds, threads, resumed) = (timing.wall_seconds, timing.threads, timing.resumed);
-    let summary = summary_json(
-        scenario, source, plan, &peak_list, &failures, &files, timing, &band_list,
+    let mut summary = summary_json(
+        scenario, source, plan, &peak_list, &failures, &files, timing,
     );
+    if let (Some(map), false) = (summary.as_object_mut(), band_list.is_empty()) {
+        map.insert("bands".into(), bands_json(scenario, &band_list));
+    }
     let mut summary_text =
         serde_json::to_string_pretty(&summary).map_err(|e| CliError(e.to_string()))?;
     summary_text.push('\n');
@@ -1040,7 +1043,6 @@ fn summary_json(
     failures: &[Failure],
     files: &[String],
     t: Timing,
-    bands: &[BandCount],
 ) -> serde_json::Value {
     let numbers = |v: &[f64]| v.iter().map(|&x| json_number(x)).collect::<Vec<_>>();
     let option_json = |v: &OptionValue| match v {
@@ -1102,7 +1104,7 @@ fn summary_json(
             })
         })
         .collect();
-    let mut summary = json!({
+    json!({
         "rubfric_version": env!("CARGO_PKG_VERSION"),
         "scenario": {
             "source": source.name,
@@ -1131,11 +1133,7 @@ fn summary_json(
             "chunks_from_journal": t.resumed,
         },
         "files": files,
-    });
-    if let (Some(map), false) = (summary.as_object_mut(), bands.is_empty()) {
-        map.insert("bands".into(), bands_json(scenario, bands));
-    }
-    summary
+    })
 }
 
 /// The bands of a run's models: how many points of each model's instances have none, and

@@ -418,7 +418,7 @@ fn parse_model(
 ) -> Result<Uncertainty, TomlError> {
     let mut keys: Vec<_> = table.get_ref().iter().collect();
     keys.sort_by_key(|(k, _)| k.span().start);
-    let mut fitted: Option<(Vec<UncertainOption>, Vec<Vec<f64>>, usize, ResidualForm)> = None;
+    let mut fitted: Option<FittedBlock> = None;
     let mut fitted_file = None;
     let mut given: Vec<UncertainOption> = Vec::new();
     let mut correlation: Option<(&Spanned<toml::Value>, Vec<Vec<f64>>)> = None;
@@ -522,7 +522,7 @@ fn parse_model(
         None => identity(n_given),
     };
     let (mut options, mut rho, dof, form) = match fitted {
-        Some((o, r, dof, form)) => (o, r, Some(dof), form),
+        Some(f) => (f.options, f.correlation, Some(f.degrees_of_freedom), f.form),
         None => (Vec::new(), Vec::new(), None, ResidualForm::Log),
     };
     if options.is_empty() && given.is_empty() {
@@ -694,9 +694,8 @@ pub fn check_correlation(rows: &[Vec<f64>]) -> Result<(), String> {
     if rows.iter().any(|r| r.len() != n) {
         return Err(format!("not a square matrix ({n} rows of other lengths)"));
     }
-    for i in 0..n {
-        for j in 0..n {
-            let r = rows[i][j];
+    for (i, row) in rows.iter().enumerate() {
+        for (j, &r) in row.iter().enumerate() {
             if !r.is_finite() {
                 return Err(format!("entry ({}, {}) = {r} is not finite", i + 1, j + 1));
             }
@@ -740,6 +739,15 @@ pub fn check_correlation(rows: &[Vec<f64>]) -> Result<(), String> {
     Ok(())
 }
 
+/// What a fitted file gives: the options with their standard errors, their correlation
+/// matrix, the fit's residual degrees of freedom and its residual form.
+struct FittedBlock {
+    options: Vec<UncertainOption>,
+    correlation: Vec<Vec<f64>>,
+    degrees_of_freedom: usize,
+    form: ResidualForm,
+}
+
 #[derive(Debug, Deserialize)]
 struct FittedFile {
     models: Option<Spanned<BTreeMap<Spanned<String>, Spanned<OptionTable>>>>,
@@ -763,7 +771,7 @@ fn parse_fitted(
     choice: &ModelChoice,
     entry: &ModelEntry,
     sweep: &[SweepAxis],
-) -> Result<(Vec<UncertainOption>, Vec<Vec<f64>>, usize, ResidualForm), TomlError> {
+) -> Result<FittedBlock, TomlError> {
     let file: FittedFile = parse_toml(text)?;
     let missing = |key: &str| TomlError {
         line: 0,
@@ -938,7 +946,12 @@ fn parse_fitted(
         ));
     }
     check_correlation(&rows).map_err(|m| error_at(text, "fit.correlation", correlation, m))?;
-    Ok((options, rows, *dof.get_ref() as usize, form))
+    Ok(FittedBlock {
+        options,
+        correlation: rows,
+        degrees_of_freedom: *dof.get_ref() as usize,
+        form,
+    })
 }
 
 #[cfg(test)]

@@ -800,6 +800,9 @@ where
     Ok(plot)
 }
 
+/// A band to shade: `(v, low, high)` per velocity and its colour.
+type ShadedBand = (Vec<(f64, f64, f64)>, RGBColor);
+
 /// The band of a chunk as `(v, low, high)` per velocity (NaN where a point has none), if
 /// its instance has one.
 fn band_of(v: &[f64], c: &ChunkValues) -> Option<Vec<(f64, f64, f64)>> {
@@ -824,7 +827,7 @@ fn band_legend(u: &rubfric::scenario::Uncertainty) -> String {
 /// band (a point without one leaves a gap rather than a guessed edge).
 fn draw_bands<'a, DB: DrawingBackend + 'a, X, Y>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
-    bands: &[(Vec<(f64, f64, f64)>, RGBColor)],
+    bands: &[ShadedBand],
 ) -> DrawResult
 where
     DB::ErrorType: 'static,
@@ -852,7 +855,7 @@ fn linear_mu_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     v: &[f64],
     curves: &[Curve],
-    bands: &[(Vec<(f64, f64, f64)>, RGBColor)],
+    bands: &[ShadedBand],
     y_desc: &str,
 ) -> DrawResult
 where
