@@ -26,11 +26,12 @@ use crate::output::{json_number, write_atomic};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use journal::{chunk_bytes, fnv1a, Journal, Manifest, RunLock, RunState};
+use rubfric::fit::ResidualForm;
 use rubfric::friction::{Catalog, OptionValue};
 use rubfric::io::files::{InputFile, InputFiles};
 use rubfric::scenario::{
-    parse_scenario, peaks, ChunkValues, ImageFormat, Plan, PlanSize, ResultsTable, RunError,
-    Scenario,
+    parse_scenario, peaks, BandRule, ChunkValues, ImageFormat, Plan, PlanSize, ResultsTable,
+    RunError, Scenario, Spread,
 };
 use rubfric::surface::resolve_surface_with;
 use serde_json::json;
@@ -231,7 +232,17 @@ pub(crate) fn execute(
     super::material::warn_about(&scenario.compound, &compound);
     let surface = resolve_surface_with(&scenario.surface, &files)
         .map_err(|e| CliError(format!("{}: surface: {e}", source.name)))?;
-    let mut run_dir = match RunDirectory::open(args, &scenario, &source, &files.files())? {
+    // the fitted files of the bands count among the inputs (their text was read with the
+    // scenario)
+    let mut inputs = files.files();
+    inputs.extend(scenario.models.iter().filter_map(|m| {
+        let (path, text) = m.uncertainty.as_ref()?.fitted_file.as_ref()?;
+        Some(InputFile {
+            path: path.clone(),
+            bytes: Some(text.as_bytes().into()),
+        })
+    }));
+    let mut run_dir = match RunDirectory::open(args, &scenario, &source, &inputs)? {
         Opened::Ready(d) => d,
         Opened::AlreadyComplete(line) => {
             return Ok(Outcome {
@@ -689,7 +700,12 @@ fn compute(
     Ok(Computed {
         values: slots
             .into_iter()
-            .map(|s| s.unwrap_or(ChunkValues { points: Vec::new() }))
+            .map(|s| {
+                s.unwrap_or(ChunkValues {
+                    points: Vec::new(),
+                    bands: None,
+                })
+            })
             .collect(),
         computed: pending.len(),
         resumed,
@@ -706,6 +722,7 @@ struct Written {
     wall_seconds: f64,
     threads: usize,
     resumed: usize,
+    bands: Vec<BandCount>,
 }
 
 /// Renders the final outputs into the staging folder, `results.csv`, the plots, `index.html`,
@@ -723,6 +740,7 @@ fn write_outputs(
     run_dir.journal.remove_staging()?;
     std::fs::create_dir_all(dir).context(dir.display())?;
     let failures = failure_list(plan, values);
+    let band_list = band_counts(scenario, plan, values);
     let mut files = Vec::new();
     let table = ResultsTable::new(plan, values);
     write_atomic(&dir.join("results.csv"), table.to_csv().as_bytes())?;
@@ -764,6 +782,7 @@ fn write_outputs(
                 plan,
                 &peak_list,
                 &failures,
+                &band_list,
                 &report_figures,
             )
             .as_bytes(),
@@ -776,9 +795,12 @@ fn write_outputs(
         ..timing
     };
     let (wall_seconds, threads, resumed) = (timing.wall_seconds, timing.threads, timing.resumed);
-    let summary = summary_json(
+    let mut summary = summary_json(
         scenario, source, plan, &peak_list, &failures, &files, timing,
     );
+    if let (Some(map), false) = (summary.as_object_mut(), band_list.is_empty()) {
+        map.insert("bands".into(), bands_json(scenario, &band_list));
+    }
     let mut summary_text =
         serde_json::to_string_pretty(&summary).map_err(|e| CliError(e.to_string()))?;
     summary_text.push('\n');
@@ -792,6 +814,7 @@ fn write_outputs(
         wall_seconds,
         threads,
         resumed,
+        bands: band_list,
     })
 }
 
@@ -919,6 +942,26 @@ fn console_lines(
         ));
     }
     lines.push(String::new());
+    for b in &w.bands {
+        if let Some(u) = scenario
+            .models
+            .iter()
+            .find(|m| m.name == b.model)
+            .and_then(|m| m.uncertainty.as_ref())
+        {
+            lines.push(format!("band         {}: {}", b.model, u.description()));
+        }
+        if b.points_without_band > 0 {
+            lines.push(format!(
+                "             {} points have no band (band_status column of results.csv), e.g.: {}",
+                b.points_without_band,
+                b.first_reason.as_deref().unwrap_or_default()
+            ));
+        }
+    }
+    if !w.bands.is_empty() {
+        lines.push(String::new());
+    }
     if !w.failures.is_empty() {
         lines.push(format!(
             "partial      {} of {} points have no result (status column of results.csv):",
@@ -1136,6 +1179,122 @@ fn summary_json(
     })
 }
 
+/// The bands of a run's models: how many points of each model's instances have none, and
+/// the first reason.
+pub(crate) struct BandCount {
+    pub model: String,
+    pub points_without_band: usize,
+    pub first_reason: Option<String>,
+}
+
+/// One [`BandCount`] per model with an uncertainty, in scenario order.
+pub(crate) fn band_counts(
+    scenario: &Scenario,
+    plan: &Plan,
+    values: &[ChunkValues],
+) -> Vec<BandCount> {
+    scenario
+        .models
+        .iter()
+        .filter(|m| m.uncertainty.is_some())
+        .map(|m| {
+            let mut count = BandCount {
+                model: m.name.clone(),
+                points_without_band: 0,
+                first_reason: None,
+            };
+            for (chunk, v) in plan.chunks.iter().zip(values) {
+                if plan.instances[chunk.instance].model != m.name {
+                    continue;
+                }
+                for b in v.bands.iter().flatten() {
+                    if let Some(reason) = &b.status {
+                        count.points_without_band += 1;
+                        count.first_reason.get_or_insert_with(|| reason.clone());
+                    }
+                }
+            }
+            count
+        })
+        .collect()
+}
+
+/// The `bands` entry of `summary.json`: per model, the rule, its inputs and the points
+/// without a band.
+fn bands_json(scenario: &Scenario, counts: &[BandCount]) -> serde_json::Value {
+    let list: Vec<_> = counts
+        .iter()
+        .filter_map(|c| {
+            let m = scenario.models.iter().find(|m| m.name == c.model)?;
+            let u = m.uncertainty.as_ref()?;
+            let options: Vec<_> = u
+                .options
+                .iter()
+                .map(|o| {
+                    let mut entry = json!({
+                        "name": o.spec.name,
+                        "column": o.spec.column_name(),
+                        "value": json_number(o.value),
+                    });
+                    if let Some(map) = entry.as_object_mut() {
+                        match o.spread {
+                            Spread::StandardError(s) => {
+                                map.insert("standard_error".into(), json_number(s));
+                            }
+                            Spread::Range(low, high) => {
+                                map.insert("low".into(), json_number(low));
+                                map.insert("high".into(), json_number(high));
+                            }
+                        }
+                    }
+                    entry
+                })
+                .collect();
+            let mut entry = json!({
+                "model": m.name,
+                "rule": u.rule_name(),
+                "description": u.description(),
+                "options": options,
+                "perturbed_models_per_instance": u.perturbations().len(),
+                "points_without_band": c.points_without_band,
+                "first_reason_without_band": c.first_reason,
+                "fitted_file": u.fitted_file.as_ref().map(|(p, _)| p.display().to_string()),
+            });
+            if let (
+                Some(map),
+                BandRule::Linearised {
+                    correlation,
+                    quantile,
+                    degrees_of_freedom,
+                    form,
+                    ..
+                },
+            ) = (entry.as_object_mut(), &u.rule)
+            {
+                map.insert("level".into(), json!(0.95));
+                map.insert("quantile".into(), json_number(*quantile));
+                map.insert("degrees_of_freedom".into(), json!(degrees_of_freedom));
+                map.insert(
+                    "scale".into(),
+                    json!(match form {
+                        ResidualForm::Log => "log",
+                        ResidualForm::Linear => "linear",
+                    }),
+                );
+                map.insert(
+                    "correlation".into(),
+                    json!(correlation
+                        .iter()
+                        .map(|r| r.iter().map(|&x| json_number(x)).collect::<Vec<_>>())
+                        .collect::<Vec<_>>()),
+                );
+            }
+            Some(entry)
+        })
+        .collect();
+    json!(list)
+}
+
 #[cfg(test)]
 mod tests {
     //! The runner end to end, in process, with a closed-form test model (test-only: it is
@@ -1326,6 +1485,129 @@ q1 = ["1e5 1/m", "1e7 1/m"]
         // Resuming a finished run does nothing.
         let out = go(&resume, &Hooks::default()).unwrap();
         assert!(out.lines[0].contains("already complete"), "{:?}", out.lines);
+    }
+
+    const BAND_SCENARIO: &str = r#"
+title = "band test"
+compound = "builtin:sbr_tread"
+[surface]
+kluppel = { fractal_dimension = 2.14, xi_perp = "0.81 mm", xi_par = "3.87 mm" }
+[conditions]
+velocities = "1e-6 m/s:10 m/s:36"
+temperatures = ["0 C", "20 C", "40 C", "60 C"]
+pressures = ["0.1 MPa", "0.3 MPa"]
+[models.closed-form]
+q1 = "1e6 1/m"
+[uncertainty.closed-form]
+from = "fit.toml"
+[output]
+formats = ["svg"]
+"#;
+
+    const FITTED: &str = "[models.closed-form]\nq1 = \"1000000.0 1/m\"\n[fit]\nresiduals = \"log\"\ndegrees_of_freedom = 10\ncorrelation_order = [\"q1\"]\n[fit.standard_errors]\nq1 = \"200000.0 1/m\"\n[fit.correlation]\nq1 = [1.0]\n";
+
+    /// A run with a band: `--resume` after an interruption gives the uninterrupted run's
+    /// files; the band is in results.csv (the closed form's μ = h + a with h ∝ q1^0.1, so
+    /// ∂ln μ/∂ln q1 = 0.1 h/μ), summary.json, the plots and the report; a changed fitted
+    /// file is a changed input.
+    #[test]
+    fn a_run_with_a_band_resumes_to_the_uninterrupted_result() {
+        let s = setup(BAND_SCENARIO);
+        std::fs::write(s.root.join("fit.toml"), FITTED).unwrap();
+        go(&args(&s, "reference"), &Hooks::default()).unwrap();
+        let interrupted = args(&s, "run");
+        go(
+            &interrupted,
+            &Hooks {
+                progress: false,
+                cancel_after: Some(3),
+                ..Hooks::default()
+            },
+        )
+        .unwrap_err();
+        let mut resume = interrupted.clone();
+        resume.resume = true;
+        let out = go(&resume, &Hooks::default()).unwrap();
+        assert!(
+            out.lines
+                .iter()
+                .any(|l| l.contains("chunks from the journal"))
+                && out.lines.iter().any(|l| l.starts_with("band ")),
+            "{:?}",
+            out.lines
+        );
+        let csv = read(s.root.join("run/results.csv"));
+        assert_eq!(csv, read(s.root.join("reference/results.csv")));
+        let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        assert_eq!(&header[4..7], ["mu", "mu_low", "mu_high"]);
+        assert_eq!(header.last(), Some(&"band_status"));
+        // the band against its closed form: t(10) · 0.2 · 0.1 h/μ in ln μ
+        let t = rubfric::fit::student_t_975(10);
+        for line in csv.lines().skip(1) {
+            let cells: Vec<&str> = line.split(',').collect();
+            let number = |i: usize| cells[i].parse::<f64>().unwrap();
+            let (mu, low, high, h) = (number(4), number(5), number(6), number(7));
+            let half = t * 0.2 * 0.1 * h / mu;
+            assert!(
+                (low - mu * (-half).exp()).abs() <= 1e-7 * mu
+                    && (high - mu * half.exp()).abs() <= 1e-7 * mu,
+                "{line}"
+            );
+        }
+        let summary: serde_json::Value =
+            serde_json::from_str(&read(s.root.join("run/summary.json"))).unwrap();
+        let band = &summary["bands"][0];
+        assert_eq!(band["rule"], "linearised");
+        assert_eq!(band["degrees_of_freedom"], 10);
+        assert_eq!(band["options"][0]["standard_error"], 2e5);
+        assert_eq!(band["points_without_band"], 0);
+        assert!(read(s.root.join("run/index.html")).contains("Sensitivity bands"));
+        let svg = read(s.root.join("run/plots/mu_velocity-closed-form-0.1_MPa.svg"));
+        assert!(svg.contains("<polygon"), "the band is shaded");
+        // a run without the band: no band columns, no polygon, no bands in the summary
+        std::fs::write(
+            &s.scenario,
+            BAND_SCENARIO.replace("[uncertainty.closed-form]\nfrom = \"fit.toml\"\n", ""),
+        )
+        .unwrap();
+        go(&args(&s, "plain"), &Hooks::default()).unwrap();
+        let plain = read(s.root.join("plain/results.csv"));
+        assert!(!plain.contains("mu_low"));
+        assert!(!read(s.root.join("plain/summary.json")).contains("\"bands\""));
+        assert!(!read(
+            s.root
+                .join("plain/plots/mu_velocity-closed-form-0.1_MPa.svg")
+        )
+        .contains("<polygon"));
+        // the central mu is the plain run's, bit for bit
+        let mu = |text: &str| -> Vec<String> {
+            text.lines()
+                .map(|l| l.split(',').nth(4).unwrap().to_string())
+                .collect()
+        };
+        assert_eq!(mu(&csv)[1..], mu(&plain)[1..]);
+
+        // an interrupted run whose fitted file changes is not resumed
+        std::fs::write(&s.scenario, BAND_SCENARIO).unwrap();
+        let again = args(&s, "again");
+        go(
+            &again,
+            &Hooks {
+                progress: false,
+                cancel_after: Some(2),
+                ..Hooks::default()
+            },
+        )
+        .unwrap_err();
+        std::fs::write(
+            s.root.join("fit.toml"),
+            FITTED.replace("200000.0", "300000.0"),
+        )
+        .unwrap();
+        let mut resume = again.clone();
+        resume.resume = true;
+        let e = go(&resume, &Hooks::default()).unwrap_err().to_string();
+        assert!(e.contains("cannot resume"), "{e}");
     }
 
     #[test]
