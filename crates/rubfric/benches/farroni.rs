@@ -1,12 +1,15 @@
 //! Farroni-Russo-Timpone benchmarks: `cargo bench -p rubfric --bench farroni`.
 //!
-//! Targets (issue #19): a μ point <= 10 µs on the fast path once the model is prepared; the
+//! Targets (issue #19): a μ point <= 10 µs on the fast path once the model is prepared (the
+//! reference sum over every harmonic, `HarmonicSum::Every`, timed beside it); the
 //! seed's 200 × 200 × 50 grid (`grid = "paper"`, the reference) and the preparation (the
 //! depth table, built once per setup and shared in the process) are timed on their own.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use rubfric::friction::farroni::field::{FieldSetup, GammaTable, LateralMean};
-use rubfric::friction::farroni::{Evaluation, FarroniModel, FarroniOptions, VolumeGrid};
+use rubfric::friction::farroni::{
+    Evaluation, FarroniModel, FarroniOptions, HarmonicSum, VolumeGrid,
+};
 use rubfric::friction::{Conditions, FrictionModel};
 use rubfric::material::builtin;
 use std::f64::consts::PI;
@@ -43,6 +46,22 @@ fn benches(c: &mut Criterion) {
         c.bench_function(&format!("farroni mu point (40 C, 1 cm/s, {label})"), |b| {
             b.iter(|| black_box(fast.evaluate(black_box(&point)).unwrap().mu))
         });
+        // the reference sum over every harmonic (the fast path before its blocked sum),
+        // timed right after the fast path
+        if pressure < 1e6 {
+            c.bench_function(
+                &format!("farroni mu point, every harmonic summed (40 C, 1 cm/s, {label})"),
+                |b| {
+                    b.iter(|| {
+                        black_box(
+                            fast.state_summed(black_box(&point), HarmonicSum::Every)
+                                .unwrap()
+                                .mu,
+                        )
+                    })
+                },
+            );
+        }
     }
     let mut group = c.benchmark_group("slow");
     group.sample_size(10);

@@ -105,7 +105,12 @@
 //! the square sum left over, known from Parseval, exceeds `3·10⁻⁴` of the whole
 //! ([`field::TAIL`]); that rest is added with the last harmonic's depth weights and the loss
 //! compliance at `e^{1/2} n_h` (far harmonics fall as `π_n² ∝ n⁻³`). `E''/|E|²` is
-//! tabulated against the reduced frequency. Full contact is one harmonic with maxima in
+//! tabulated against the reduced frequency. The weights `n g_n γ_n` and `g_n G_n` are smooth
+//! in `n` while `π_n²` oscillates (a narrow strip's spectrum), so the series is summed by
+//! product integration ([`HarmonicSum::Blocked`]): the weights at nodes (every harmonic up to
+//! 8, then spaced by an eighth of `n`), quadratic in `n` between them, against the exact
+//! block sums of `(n − n_j)^k π_n²`; the sum over every harmonic ([`HarmonicSum::Every`]) is
+//! its reference. Full contact is one harmonic with maxima in
 //! closed form, integrated on panels with an edge at the kink `ζ = 1`.
 //! `grid = "paper"`: the seed's 200 × 200 × 50 volume ([`reference`]), the plane fields from
 //! [`crate::contact::westergaard::SlidingWavyField`]; the reference and test oracle.
@@ -118,5 +123,7 @@ pub mod reference;
 mod tests;
 
 pub use field::LateralMean;
-pub use model::{AreaRule, Evaluation, FarroniModel, FarroniOptions, ModulusRule, PointState};
+pub use model::{
+    AreaRule, Evaluation, FarroniModel, FarroniOptions, HarmonicSum, ModulusRule, PointState,
+};
 pub use reference::{DepthNodes, VolumeGrid};

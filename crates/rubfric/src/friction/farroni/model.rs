@@ -77,6 +77,32 @@ impl Default for FarroniOptions {
     }
 }
 
+/// How the fast path sums the harmonic series `Σ_n w_n π_n²` of `μ` and `μ_plane`, whose
+/// weights `w_n = n g_n γ_n` and `g_n G_n` vary smoothly with `n` while `π_n²` oscillates
+/// (a narrow strip's spectrum, with zeros spaced by about `λ/(2N)` harmonics).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HarmonicSum {
+    /// Every harmonic with its own weights: the reference of [`HarmonicSum::Blocked`].
+    Every,
+    /// Product integration (default): the weights evaluated at nodes `n_j`, every harmonic
+    /// up to [`BLOCK_DIVISOR`] and then spaced by `⌊n_j/BLOCK_DIVISOR⌋`; over the block
+    /// `n_j < n ≤ n_{j+1}` they are the quadratic in `n` through the nodes `n_{j−1}`, `n_j`,
+    /// `n_{j+1}`, and `π_n²` enters exactly, through the block sums `Σ (n − n_j)^k π_n²`,
+    /// `k = 0, 1, 2`. The last node is the last harmonic kept, so the tail term is that of
+    /// [`HarmonicSum::Every`].
+    Blocked,
+}
+
+/// Node spacing of [`HarmonicSum::Blocked`]: `n_{j+1} = n_j + max(1, ⌊n_j/BLOCK_DIVISOR⌋)`,
+/// relative spacing `1/BLOCK_DIVISOR` in `n` beyond `n = BLOCK_DIVISOR`.
+pub const BLOCK_DIVISOR: usize = 8;
+
+/// The node after `n` (capped at [`MAX_HARMONICS`]).
+#[inline]
+fn next_node(n: usize) -> usize {
+    (n + (n / BLOCK_DIVISOR).max(1)).min(MAX_HARMONICS)
+}
+
 /// Range of `log₁₀` of the reduced angular frequency of the loss-compliance table.
 const LOG_OMEGA_RANGE: (f64, f64) = (-40.0, 40.0);
 /// Nodes per decade of the loss-compliance table.
@@ -258,6 +284,16 @@ impl FarroniModel {
 
     /// The point's state: contact, 3-D and plane friction.
     pub fn state(&self, c: &Conditions) -> Result<PointState, FrictionError> {
+        self.state_summed(c, HarmonicSum::Blocked)
+    }
+
+    /// [`Self::state`] with the fast path's harmonic series summed as `sum` (the grid
+    /// evaluation has no such series and ignores it).
+    pub fn state_summed(
+        &self,
+        c: &Conditions,
+        sum: HarmonicSum,
+    ) -> Result<PointState, FrictionError> {
         c.validate()?;
         let mt = self.compound.at_temperature(c.temperature)?;
         let omega = 2.0 * PI * c.velocity / self.wavelength; // Eq. 2 with f = v/λ
@@ -274,7 +310,7 @@ impl FarroniModel {
             )));
         }
         let (mu, mu_plane, harmonics) = match self.options.evaluation {
-            Evaluation::Fast => self.fast_sums(&contact, omega, &mt)?,
+            Evaluation::Fast => self.fast_sums(&contact, omega, &mt, sum)?,
             Evaluation::Grid(grid) => {
                 let modulus = |n: usize| match self.options.modulus {
                     ModulusRule::Harmonic => mt.modulus(n as f64 * omega),
@@ -307,12 +343,14 @@ impl FarroniModel {
     }
 
     /// `μ = (p*²/2p) Σ n g_n π_n² γ_n` and `μ_plane = (p*²/2p) Σ g_n π_n² G(n k t)`, with the
-    /// tail of the harmonic series added at the last harmonic kept.
+    /// tail of the harmonic series added at the last harmonic kept; the series summed as
+    /// `sum` says.
     fn fast_sums(
         &self,
         contact: &WavyContact,
         omega: f64,
         mt: &ModulusAtTemperature<'_>,
+        sum: HarmonicSum,
     ) -> Result<(f64, f64, usize), FrictionError> {
         let p_star = contact.full_contact_pressure;
         let ratio = contact.mean_pressure / p_star;
@@ -352,28 +390,91 @@ impl FarroniModel {
             None => table.gamma(n, ln_alpha),
         };
         let total = harmonic_square_sum(ratio);
-        let (mut volume, mut plane, mut squares) = (0.0, 0.0, 0.0);
-        let mut last = (1, 0.0, 0.0, 0.0); // (n, g_n, γ_n, G_n)
-        let step = (-2.0 * kt).exp();
-        let mut decay = 1.0; // e^{−2nkt}
-        for (k, pi_n) in PressureHarmonics::new(ratio)
-            .take(MAX_HARMONICS)
-            .enumerate()
-        {
-            let n = k + 1;
-            let g_n = g(n);
-            let gamma = gamma_of(n);
-            decay *= step;
-            let plane_n = plane_depth_integral_with(n as f64 * kt, decay, friction);
-            let w = pi_n * pi_n;
-            volume += n as f64 * g_n * w * gamma;
-            plane += g_n * w * plane_n;
-            squares += w;
-            last = (n, g_n, gamma, plane_n);
-            if total - squares <= TAIL * total {
-                break;
+        let (mut volume, mut plane, squares, last) = match sum {
+            HarmonicSum::Every => {
+                let (mut volume, mut plane, mut squares) = (0.0, 0.0, 0.0);
+                let mut last = (1, 0.0, 0.0, 0.0); // (n, g_n, γ_n, G_n)
+                let step = (-2.0 * kt).exp();
+                let mut decay = 1.0; // e^{−2nkt}
+                for (k, pi_n) in PressureHarmonics::new(ratio)
+                    .take(MAX_HARMONICS)
+                    .enumerate()
+                {
+                    let n = k + 1;
+                    let g_n = g(n);
+                    let gamma = gamma_of(n);
+                    decay *= step;
+                    let plane_n = plane_depth_integral_with(n as f64 * kt, decay, friction);
+                    let w = pi_n * pi_n;
+                    volume += n as f64 * g_n * w * gamma;
+                    plane += g_n * w * plane_n;
+                    squares += w;
+                    last = (n, g_n, gamma, plane_n);
+                    if total - squares <= TAIL * total {
+                        break;
+                    }
+                }
+                (volume, plane, squares, last)
             }
-        }
+            HarmonicSum::Blocked => {
+                // the smooth weights n g_n γ_n and g_n G_n at the nodes
+                let node = |n: usize, decay: f64| {
+                    let (g_n, gamma) = (g(n), gamma_of(n));
+                    let plane_n = plane_depth_integral_with(n as f64 * kt, decay, friction);
+                    (n, g_n, gamma, plane_n)
+                };
+                let step = (-2.0 * kt).exp();
+                let mut decay = 1.0; // e^{−2nkt}
+                let mut harmonics = PressureHarmonics::new(ratio);
+                let (mut volume, mut plane, mut squares) = (0.0, 0.0, 0.0);
+                // the weights (n g_n γ_n, g_n G_n) at the two nodes before the block, a − h₀
+                // and a (none before n = 1: a unit block takes only its right node, whatever
+                // the others hold)
+                let mut before = (0.0, 0.0);
+                let mut left = (0.0, 0.0);
+                let (mut a, mut h0) = (0, 1.0);
+                loop {
+                    let b = next_node(a);
+                    // Σ x^k π_n², k = 0, 1, 2, over the block (a, n], x = n − a
+                    let (mut s0, mut s1, mut s2, mut x) = (0.0, 0.0, 0.0, 0.0);
+                    let mut n = a;
+                    let mut converged = false;
+                    while n < b {
+                        n += 1;
+                        x += 1.0;
+                        let pi_n = harmonics.next().unwrap_or(0.0);
+                        let w = pi_n * pi_n;
+                        s0 += w;
+                        s1 += x * w;
+                        s2 += x * x * w;
+                        squares += w;
+                        decay *= step;
+                        if total - squares <= TAIL * total {
+                            converged = true;
+                            break;
+                        }
+                    }
+                    let right = node(n, decay);
+                    let (_, g_n, gamma, plane_n) = right;
+                    let weights = (n as f64 * g_n * gamma, g_n * plane_n);
+                    // the block's sum with the weights quadratic in x through the nodes
+                    // x = −h₀, 0, h: Σ L_j(x) π_n² for the Lagrange basis L_j of each node
+                    let h = x;
+                    let c_right = (s2 + h0 * s1) / ((h + h0) * h);
+                    let c_left = (h0 * h * s0 - s2 - (h0 - h) * s1) / (h0 * h);
+                    let c_before = (s2 - h * s1) / (h0 * (h0 + h));
+                    volume += c_before * before.0 + c_left * left.0 + c_right * weights.0;
+                    plane += c_before * before.1 + c_left * left.1 + c_right * weights.1;
+                    if converged || n >= MAX_HARMONICS {
+                        break (volume, plane, squares, right);
+                    }
+                    before = left;
+                    left = weights;
+                    h0 = h;
+                    a = n;
+                }
+            }
+        };
         // The tail Σ_{n>n_h} π_n², known from Parseval, with the last harmonic's depth
         // weights (n γ_n and G_n tend to constants as n grows) and the loss compliance at
         // n_t = e^{1/2} n_h: far harmonics fall as π_n² ∝ n⁻³ (the tail of the square sum

@@ -347,6 +347,85 @@ fn depth_table_rows_equal_the_per_harmonic_interpolants() {
     assert!(table.row(lo - 1e-12).is_none() && table.row(hi + 1e-12).is_none());
 }
 
+/// The fast path's blocked harmonic sum (weights at nodes, quadratic between, `π_n²` exact)
+/// against the plain sum over every harmonic, over the whole partial-contact range (from
+/// the range's edge `N/λ = RHO_MIN`, 1 kPa and below on sbr_tread, to `P → 1`) and in full
+/// contact, for both moduli rules, with and without friction and lateral mean; the same
+/// harmonic count, and `μ`, `μ_plane` within 1e-4, a tenth of the fast path's contract
+/// against the volume grid (worst measured: see docs/validation.md).
+#[test]
+fn blocked_harmonic_sum_matches_every_harmonic() {
+    use super::model::HarmonicSum;
+    let sbr = crate::material::builtin::compound("sbr_tread").unwrap();
+    let (mut worst, mut worst_at, mut points) = (0.0, String::new(), 0);
+    for (friction, lateral, modulus) in [
+        (0.0, LateralMean::Confined, ModulusRule::Harmonic),
+        (0.5, LateralMean::Free, ModulusRule::Harmonic),
+        (0.3, LateralMean::Confined, ModulusRule::Fundamental),
+    ] {
+        let m = model(
+            sbr.clone(),
+            FarroniOptions {
+                kuznetsov_k: friction,
+                lateral_mean: lateral,
+                modulus,
+                ..FarroniOptions::default()
+            },
+        );
+        for (v, t) in [(0.01, T40), (1e-4, 293.15), (3.0, 353.15), (0.1, 263.15)] {
+            let mt = sbr.at_temperature(t).unwrap();
+            let e = mt.modulus(2.0 * PI * v / LAMBDA).magnitude();
+            let ps = m.contact(e, 1.0).unwrap().full_contact_pressure;
+            // N/λ from just inside the range's edge to 0.4999 (log-spaced), then full contact
+            let mut ratios: Vec<f64> = (0..=48)
+                .map(|i| {
+                    let rho = RHO_MIN * (1.0 + 1e-9) * (0.4999 / RHO_MIN).powf(i as f64 / 48.0);
+                    (PI * rho).sin().powi(2)
+                })
+                .collect();
+            ratios.extend([1.0, 2.5]);
+            for ratio in ratios {
+                let c = Conditions::new(v, t, ratio * ps);
+                let every = m.state_summed(&c, HarmonicSum::Every).unwrap();
+                let blocked = m.state_summed(&c, HarmonicSum::Blocked).unwrap();
+                assert_eq!(every.harmonics, blocked.harmonics, "P = {ratio}");
+                let error = (blocked.mu / every.mu - 1.0)
+                    .abs()
+                    .max((blocked.mu_plane / every.mu_plane - 1.0).abs());
+                if error > worst {
+                    worst = error;
+                    worst_at = format!(
+                        "K {friction} {lateral:?} {modulus:?} v {v} T {t} P {ratio:.3e} \
+                         (N/lambda {:.4}, {} harmonics): mu {:e} vs {:e}, plane {:e} vs {:e}",
+                        every.contact.half_width / LAMBDA,
+                        every.harmonics,
+                        blocked.mu,
+                        every.mu,
+                        blocked.mu_plane,
+                        every.mu_plane
+                    );
+                }
+                points += 1;
+            }
+        }
+    }
+    eprintln!("blocked vs every harmonic: worst {worst:.2e} over {points} points, at {worst_at}");
+    assert!(worst < 1e-4, "{worst:e} at {worst_at}");
+    // the 1 kPa point of the bench (40 C, 1 cm/s) is inside the range covered above
+    let m = model(sbr, FarroniOptions::default());
+    let c = Conditions::new(0.01, T40, 1e3);
+    let every = m.state_summed(&c, HarmonicSum::Every).unwrap();
+    let blocked = m.state(&c).unwrap();
+    assert!(every.contact.half_width / LAMBDA < 0.013 && every.harmonics > 400);
+    let error = (blocked.mu / every.mu - 1.0).abs();
+    assert!(error < 1e-4, "1 kPa: {error:e}");
+    eprintln!(
+        "blocked vs every harmonic at 1 kPa (N/lambda {:.4}, {} harmonics): {error:.2e}",
+        every.contact.half_width / LAMBDA,
+        every.harmonics
+    );
+}
+
 /// The depth-integral table against the direct integrals between its nodes.
 #[test]
 fn depth_table_matches_the_direct_integrals() {
