@@ -149,6 +149,10 @@ pub struct FarroniModel {
     loss_compliance: UniformHermite,
     /// `log₁₀ n`, `n = 1..=MAX_HARMONICS`.
     log10_harmonic: Vec<f64>,
+    /// The Legendre recurrence at step `m = 1..=MAX_HARMONICS`:
+    /// `[1/(2m + 1), (2m + 3)/(m + 2), (m + 1)/(m + 2)]`, for `D_m = (L_{m−1} − L_{m+1})/(2m + 1)`
+    /// and `L_{m+2} = ((2m + 3) c L_{m+1} − (m + 1) L_m)/(m + 2)`.
+    legendre_steps: Vec<[f64; 3]>,
 }
 
 fn bad(name: &str, value: f64, reason: impl Into<String>) -> FrictionError {
@@ -228,6 +232,16 @@ impl FarroniModel {
             table,
             loss_compliance,
             log10_harmonic: (1..=MAX_HARMONICS).map(|n| (n as f64).log10()).collect(),
+            legendre_steps: (1..=MAX_HARMONICS)
+                .map(|m| {
+                    let m = m as f64;
+                    [
+                        1.0 / (2.0 * m + 1.0),
+                        (2.0 * m + 3.0) / (m + 2.0),
+                        (m + 1.0) / (m + 2.0),
+                    ]
+                })
+                .collect(),
         })
     }
 
@@ -425,7 +439,12 @@ impl FarroniModel {
                 };
                 let step = (-2.0 * kt).exp();
                 let mut decay = 1.0; // e^{−2nkt}
-                let mut harmonics = PressureHarmonics::new(ratio);
+                                     // the Legendre recurrence of `PressureHarmonics` with its coefficients
+                                     // tabulated (no division in the loop): L_{m−1}, L_m, L_{m+1} and D_{m−1}
+                let c = 1.0 - 2.0 * ratio;
+                let mut legendre = [1.0, c, 0.5 * (3.0 * c * c - 1.0)];
+                let mut d_prev = 1.0 - c;
+                let tail_limit = TAIL * total;
                 let (mut volume, mut plane, mut squares) = (0.0, 0.0, 0.0);
                 // the weights (n g_n γ_n, g_n G_n) at the two nodes before the block, a − h₀
                 // and a (none before n = 1: a unit block takes only its right node, whatever
@@ -442,14 +461,19 @@ impl FarroniModel {
                     while n < b {
                         n += 1;
                         x += 1.0;
-                        let pi_n = harmonics.next().unwrap_or(0.0);
+                        let [inv_odd, rise, fall] = self.legendre_steps[n - 1];
+                        let [l_prev, l_cur, l_next] = legendre;
+                        let d = (l_prev - l_next) * inv_odd;
+                        let pi_n = 0.5 * (d + d_prev);
+                        d_prev = d;
+                        legendre = [l_cur, l_next, rise * c * l_next - fall * l_cur];
                         let w = pi_n * pi_n;
                         s0 += w;
                         s1 += x * w;
                         s2 += x * x * w;
                         squares += w;
                         decay *= step;
-                        if total - squares <= TAIL * total {
+                        if total - squares <= tail_limit {
                             converged = true;
                             break;
                         }

@@ -351,7 +351,7 @@ fn depth_table_rows_equal_the_per_harmonic_interpolants() {
 /// against the plain sum over every harmonic, over the whole partial-contact range (from
 /// the range's edge `N/λ = RHO_MIN`, 1 kPa and below on sbr_tread, to `P → 1`) and in full
 /// contact, for both moduli rules, with and without friction and lateral mean; the same
-/// harmonic count, and `μ`, `μ_plane` within 1e-4, a tenth of the fast path's contract
+/// harmonic count (to one), and `μ`, `μ_plane` within 1e-4, a tenth of the fast path's contract
 /// against the volume grid (worst measured: see docs/validation.md).
 #[test]
 fn blocked_harmonic_sum_matches_every_harmonic() {
@@ -388,7 +388,14 @@ fn blocked_harmonic_sum_matches_every_harmonic() {
                 let c = Conditions::new(v, t, ratio * ps);
                 let every = m.state_summed(&c, HarmonicSum::Every).unwrap();
                 let blocked = m.state_summed(&c, HarmonicSum::Blocked).unwrap();
-                assert_eq!(every.harmonics, blocked.harmonics, "P = {ratio}");
+                // the recurrence's coefficients are tabulated on the blocked path, so its
+                // rounding may move the stop of the square sum by one harmonic
+                assert!(
+                    every.harmonics.abs_diff(blocked.harmonics) <= 1,
+                    "P = {ratio}: {} vs {} harmonics",
+                    every.harmonics,
+                    blocked.harmonics
+                );
                 let error = (blocked.mu / every.mu - 1.0)
                     .abs()
                     .max((blocked.mu_plane / every.mu_plane - 1.0).abs());
