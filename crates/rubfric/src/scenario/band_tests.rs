@@ -233,6 +233,7 @@ fn limited_catalog() -> Catalog {
         static_friction: false,
         options: OPTIONS,
         example: "",
+        builder: None,
         build: |o, _, _| {
             Ok(Box::new(Limited {
                 v_max: o.number("v_max").unwrap_or(1.0),
