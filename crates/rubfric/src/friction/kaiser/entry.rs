@@ -119,18 +119,7 @@ surface = "builtin:steel_ground_across"
 "#,
         builder: None,
         build: |o, compound, surface| {
-            let upper_cutoff = match (o.number("q1"), o.number("rms_slope")) {
-                (Some(_), Some(slope)) => {
-                    return Err(FrictionError::BadParameter {
-                        name: "rms_slope".into(),
-                        value: slope,
-                        reason: "give q1 or rms_slope, not both".into(),
-                    })
-                }
-                (Some(q1), None) => UpperCutoff::Wavevector(q1),
-                (None, Some(slope)) => UpperCutoff::RmsSlope(slope),
-                (None, None) => UpperCutoff::Spectrum,
-            };
+            let upper_cutoff = UpperCutoff::from_options(o)?;
             let defaults = KaiserOptions::default();
             let options = KaiserOptions {
                 k: o.number("k"),

@@ -116,18 +116,7 @@ fn build(
     surface: &Surface,
     kept: &KeptTables<'_>,
 ) -> Result<Box<dyn FrictionModel>, FrictionError> {
-    let upper_cutoff = match (o.number("q1"), o.number("rms_slope")) {
-        (Some(_), Some(slope)) => {
-            return Err(FrictionError::BadParameter {
-                name: "rms_slope".into(),
-                value: slope,
-                reason: "give q1 or rms_slope, not both".into(),
-            })
-        }
-        (Some(q1), None) => UpperCutoff::Wavevector(q1),
-        (None, Some(slope)) => UpperCutoff::RmsSlope(slope),
-        (None, None) => UpperCutoff::Spectrum,
-    };
+    let upper_cutoff = UpperCutoff::from_options(o)?;
     let gamma = o.number("gamma").unwrap_or(0.5);
     let correction = match o.text("correction") {
         Some("none") => Correction::None,

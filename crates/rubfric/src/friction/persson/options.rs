@@ -3,6 +3,8 @@
 use super::grid::GridOptions;
 use super::tables::TableOptions;
 use crate::contact::persson::{linear_factor, wang_muser_factor};
+use crate::friction::options::ModelOptions;
+use crate::friction::FrictionError;
 
 /// The correction factor `S(q)` of the friction integral (physics.md §2.3).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -55,6 +57,23 @@ pub enum UpperCutoff {
     /// The `q₁` at which the rms slope of the roughness up to `q₁` reaches the given value
     /// (physics.md §2.4: `2π ∫_{q_L}^{q₁} q³ C dq = ξ_c²`, ξ_c ≈ 1).
     RmsSlope(f64),
+}
+
+impl UpperCutoff {
+    /// The cut-off a model's options name: `q1` or `rms_slope` (not both), else the
+    /// spectrum's own end. Shared by every model that uses Persson's contact mechanics.
+    pub fn from_options(o: &ModelOptions) -> Result<Self, FrictionError> {
+        match (o.number("q1"), o.number("rms_slope")) {
+            (Some(_), Some(slope)) => Err(FrictionError::BadParameter {
+                name: "rms_slope".into(),
+                value: slope,
+                reason: "give q1 or rms_slope, not both".into(),
+            }),
+            (Some(q1), None) => Ok(UpperCutoff::Wavevector(q1)),
+            (None, Some(slope)) => Ok(UpperCutoff::RmsSlope(slope)),
+            (None, None) => Ok(UpperCutoff::Spectrum),
+        }
+    }
 }
 
 /// Which shear law gives the adhesive term.
@@ -140,4 +159,37 @@ pub struct ScaleProfile {
     pub temperature: Vec<f64>,
     /// `dμ_visc/d ln q`.
     pub dmu_dlnq: Vec<f64>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::friction::OptionValue;
+
+    #[test]
+    fn the_upper_cutoff_is_q1_or_the_rms_slope_never_both() {
+        let mut o = ModelOptions::new();
+        assert_eq!(
+            UpperCutoff::from_options(&o).unwrap(),
+            UpperCutoff::Spectrum
+        );
+        o.set("q1", OptionValue::Number(2e5));
+        assert_eq!(
+            UpperCutoff::from_options(&o).unwrap(),
+            UpperCutoff::Wavevector(2e5)
+        );
+        o.set("rms_slope", OptionValue::Number(1.0));
+        match UpperCutoff::from_options(&o) {
+            Err(FrictionError::BadParameter { name, reason, .. }) => {
+                assert_eq!(name, "rms_slope");
+                assert!(reason.contains("not both"), "{reason}");
+            }
+            other => panic!("{other:?}"),
+        }
+        o.remove("q1");
+        assert_eq!(
+            UpperCutoff::from_options(&o).unwrap(),
+            UpperCutoff::RmsSlope(1.0)
+        );
+    }
 }
