@@ -14,12 +14,12 @@ use crate::error::{fail, CliError, CliResult, Context};
 use crate::output::{json_number, write_atomic};
 use clap::{Args, ValueEnum};
 use rubfric::fit::{
-    fit_model, FitError, FreeParameter, FrictionObservation, ModelFit, ModelFitProblem,
-    ParameterOutcome, ResidualForm,
+    self, fit_model, BoundValue, Condition, FitArgumentError, FitError, FreeParameter,
+    FrictionObservation, ModelFit, ModelFitProblem, ParameterOutcome, ResidualForm, StatedBound,
 };
-use rubfric::friction::{Catalog, Conditions, ModelEntry, OptionKind, OptionSpec, OptionValue};
+use rubfric::friction::{Catalog, Conditions, ModelEntry, OptionKind};
 use rubfric::io::calibrated::fitted_toml;
-use rubfric::io::friction_data::{read_friction_data, MeasuredPoint};
+use rubfric::io::friction_data::{read_friction_data, FrictionData};
 use rubfric::numerics::grid::logspace;
 use rubfric::scenario::{parse_scenario, ImageFormat};
 use rubfric::surface::resolve_surface;
@@ -82,137 +82,79 @@ pub enum ResidualArg {
     Linear,
 }
 
-/// A value of option `spec` in SI from command-line text (with its unit where it has one).
-fn option_number(spec: &OptionSpec, flag: &str, text: &str) -> CliResult<f64> {
-    let value = spec
-        .value_from_text(text)
-        .and_then(|v| match (spec.kind, &v) {
-            // a bound may lie outside the option's range (it is cut to it): the kind only
-            (OptionKind::Quantity(kind), toml::Value::String(s)) => {
-                units::parse(s, kind).map_err(|e| e.to_string())
-            }
-            (OptionKind::Number, toml::Value::Float(x)) => Ok(*x),
-            _ => Err(format!("'{text}' is not a number")),
-        })
-        .map_err(|e| CliError(format!("{flag}: {e}")))?;
-    Ok(value)
-}
-
-/// The parameters to fit: names, start values (from the options) and bounds.
+/// The parameters to fit: names, start values (from the options, which keep the fixed
+/// ones) and the `--bounds` (`KEY=LOW:HIGH`).
 fn free_parameters(
     args: &FitArgs,
     entry: &ModelEntry,
     options: &mut rubfric::friction::ModelOptions,
 ) -> CliResult<Vec<FreeParameter>> {
-    let mut parameters = Vec::new();
-    for name in args.parameters.split(',').map(str::trim) {
-        if name.is_empty() {
-            return fail(format!("--parameters: empty item in '{}'", args.parameters));
-        }
-        let start = match (entry.option(name), options.get(name)) {
-            (Some(spec), None)
-                if matches!(spec.kind, OptionKind::Number | OptionKind::Quantity(_)) =>
-            {
-                return fail(format!(
-                    "--parameters: give the start value of {name} with --option {name}=VALUE{}",
-                    match spec.kind {
-                        OptionKind::Quantity(kind) =>
-                            format!(" (with a unit, e.g. {})", kind.si_unit()),
-                        _ => String::new(),
-                    }
-                ))
-            }
-            (_, Some(OptionValue::Number(x))) => *x,
-            // unknown or not a number: the fit says which
-            _ => f64::NAN,
-        };
-        parameters.push(FreeParameter::new(name, start));
-    }
+    let mut bounds = Vec::with_capacity(args.bounds.len());
     for b in &args.bounds {
         let (key, range) = b
             .split_once('=')
             .ok_or_else(|| CliError(format!("--bounds: expected KEY=LOW:HIGH, got '{b}'")))?;
-        let key = key.trim();
-        let flag = format!("--bounds {key}");
-        let (low, high) = range
-            .split_once(':')
-            .ok_or_else(|| CliError(format!("{flag}: expected LOW:HIGH, got '{range}'")))?;
-        let Some(p) = parameters.iter_mut().find(|p| p.name == key) else {
-            return fail(format!(
-                "{flag}: '{key}' is not among --parameters ({})",
-                args.parameters
-            ));
-        };
-        let spec = entry.option(key).ok_or_else(|| {
+        let (low, high) = range.split_once(':').ok_or_else(|| {
             CliError(format!(
-                "{flag}: model '{}' has no option '{key}'",
-                entry.name
+                "--bounds {}: expected LOW:HIGH, got '{range}'",
+                key.trim()
             ))
         })?;
-        let (lo, hi) = (
-            option_number(spec, &flag, low)?,
-            option_number(spec, &flag, high)?,
-        );
-        if !(lo < hi) {
-            return fail(format!(
-                "{flag}: the bounds are inverted: low {} is not below high {}",
-                low.trim(),
-                high.trim()
-            ));
-        }
-        *p = p.clone().within(lo, hi);
+        bounds.push(StatedBound {
+            key,
+            low: BoundValue::Text(low),
+            high: BoundValue::Text(high),
+        });
     }
-    for p in &parameters {
-        options.remove(&p.name);
-    }
-    Ok(parameters)
+    let names: Vec<&str> = args.parameters.split(',').collect();
+    fit::free_parameters(entry, &names, options, &bounds).map_err(|e| {
+        CliError(match (&e, e.bound_key()) {
+            (FitArgumentError::EmptyName, _) => {
+                format!("--parameters: empty item in '{}'", args.parameters)
+            }
+            (FitArgumentError::MissingStart { name, unit }, _) => format!(
+                "--parameters: give the start value of {name} with --option {name}=VALUE{}",
+                unit.map(|u| format!(" (with a unit, e.g. {u})"))
+                    .unwrap_or_default()
+            ),
+            (_, Some(key)) => format!("--bounds {key}: {e}"),
+            _ => format!("--parameters: {e}"),
+        })
+    })
 }
 
 /// The measured points with every condition filled in (the table's or the flags').
 fn observations(
     args: &FitArgs,
     data_name: &str,
-    points: &[MeasuredPoint],
-    has_temperature: bool,
-    has_pressure: bool,
+    table: &FrictionData,
 ) -> CliResult<Vec<FrictionObservation>> {
-    let fallback =
-        |flag: &str, text: &Option<String>, kind: Kind, has: bool, what: &str| match (text, has) {
-            (Some(_), true) => fail(format!(
-                "{flag}: {data_name} has a {what} column; give one or the other"
-            )),
-            (Some(t), false) => units::parse(t, kind).map(Some).context(flag),
-            (None, true) => Ok(None),
-            (None, false) => fail(format!(
-                "{data_name}: the table has no {what} column; add one or give {flag}"
-            )),
-        };
-    let temperature = fallback(
-        "--temperature",
-        &args.temperature,
-        Kind::Temperature,
-        has_temperature,
-        "temperature",
-    )?;
-    let pressure = fallback(
-        "--pressure",
-        &args.pressure,
-        Kind::Pressure,
-        has_pressure,
-        "pressure",
-    )?;
-    Ok(points
-        .iter()
-        .map(|p| FrictionObservation {
-            conditions: Conditions {
-                velocity: p.velocity,
-                temperature: p.temperature.or(temperature).unwrap_or(f64::NAN),
-                pressure: p.pressure.or(pressure).unwrap_or(f64::NAN),
-                standstill_time: p.standstill_time,
-            },
-            mu: p.mu,
+    let flag = |what: Condition| match what {
+        Condition::Temperature => "--temperature",
+        Condition::Pressure => "--pressure",
+    };
+    let given = |what: Condition, text: &Option<String>, kind: Kind| {
+        text.as_deref()
+            .map(|t| units::parse(t, kind).context(flag(what)))
+            .transpose()
+    };
+    let temperature = given(Condition::Temperature, &args.temperature, Kind::Temperature)?;
+    let pressure = given(Condition::Pressure, &args.pressure, Kind::Pressure)?;
+    fit::observations(table, temperature, pressure).map_err(|e| {
+        CliError(match e {
+            FitArgumentError::ConditionTwice(what) => {
+                format!(
+                    "{}: {data_name} has a {what} column; give one or the other",
+                    flag(what)
+                )
+            }
+            FitArgumentError::ConditionMissing(what) => format!(
+                "{data_name}: the table has no {what} column; add one or give {}",
+                flag(what)
+            ),
+            other => format!("{data_name}: {other}"),
         })
-        .collect())
+    })
 }
 
 pub fn run(args: FitArgs) -> CliResult<()> {
@@ -242,13 +184,7 @@ pub fn run(args: FitArgs) -> CliResult<()> {
     };
     let bytes = std::fs::read(&args.data).context(&data_name)?;
     let table = read_friction_data(&bytes).context(&data_name)?;
-    let data = observations(
-        &args,
-        &data_name,
-        &table.points,
-        table.has_temperature,
-        table.has_pressure,
-    )?;
+    let data = observations(&args, &data_name, &table)?;
 
     // The model, compound and surface as `rubfric friction` states them; the scenario's
     // conditions are not used (the fit evaluates the measured points), one plain point

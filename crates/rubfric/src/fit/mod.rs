@@ -11,17 +11,24 @@
 //!   measured friction coefficients (Levenberg-Marquardt), with standard errors,
 //!   correlations, an explicit verdict on parameters the data do not determine, and the
 //!   confidence band of the fitted curve.
+//! * [`arguments`]: a model fit as a user states it (names, start values among the
+//!   options, bounds with units, the temperature or pressure of a table without that
+//!   column) into the parts of a [`ModelFitProblem`], with errors naming the key.
 //! * [`synthetic`]: friction measurements made by a model with known parameters and noise,
 //!   for round trips of those fits.
 //!
 //! Everything here returns values (results, warnings, errors); nothing prints.
 
+pub mod arguments;
 pub mod build;
 pub mod master_curve;
 pub mod model_fit;
 pub mod shift_fit;
 pub mod synthetic;
 
+pub use arguments::{
+    free_parameters, observations, BoundValue, Condition, FitArgumentError, StatedBound,
+};
 pub use build::{build_master_curve, BuiltShift, MasterCurveBuild, ShiftLaw};
 pub use master_curve::{
     check_van_gurp_palmen, pairwise_shifts, superpose, HorizontalShifts, IsothermalSweep,

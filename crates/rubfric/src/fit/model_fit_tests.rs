@@ -4,7 +4,7 @@
 
 use super::*;
 use crate::fit::synthetic::{
-    catalog_example, conditions_grid as grid, noisy_friction, PerssonRoundTrip,
+    catalog_example, conditions_grid as grid, measured_friction, PerssonRoundTrip,
 };
 use crate::friction::{Catalog, ModelEntry, OptionKind, Range};
 use crate::numerics::grid::logspace;
@@ -21,8 +21,26 @@ fn measured(
     conditions: &[Conditions],
     seed: u64,
 ) -> Vec<FrictionObservation> {
-    let model = (entry.build)(options, compound, surface).unwrap();
-    noisy_friction(model.as_ref(), conditions, NOISE, seed).unwrap()
+    measured_friction(entry, options, compound, surface, conditions, NOISE, seed).unwrap()
+}
+
+/// The fit of `parameters` of `entry` to `data` in log residuals, `fixed` held.
+fn log_fit(
+    entry: &ModelEntry,
+    fixed: &ModelOptions,
+    (compound, surface): (&Compound, &Surface),
+    data: &[FrictionObservation],
+    parameters: &[FreeParameter],
+) -> Result<ModelFit, FitError> {
+    fit_model(&ModelFitProblem {
+        entry,
+        fixed,
+        compound,
+        surface,
+        data,
+        parameters,
+        residuals: ResidualForm::Log,
+    })
 }
 
 /// Asserts that every parameter came back within 2 standard errors of `truth`, and that
@@ -123,16 +141,7 @@ fn a_parameter_without_effect_is_not_identifiable() {
         FreeParameter::new("shift_per_kelvin", 0.05),
     ];
     let fixed = ModelOptions::new();
-    let fit = fit_model(&ModelFitProblem {
-        entry: &entry,
-        fixed: &fixed,
-        compound: &compound,
-        surface: &surface,
-        data: &data,
-        parameters: &parameters,
-        residuals: ResidualForm::Log,
-    })
-    .unwrap();
+    let fit = log_fit(&entry, &fixed, (&compound, &surface), &data, &parameters).unwrap();
     assert!(fit.estimate("amplitude").is_some());
     match &fit.outcomes[1] {
         ParameterOutcome::NotIdentifiable { reason } => {
@@ -165,15 +174,13 @@ fn persson_q1_and_adhesion_come_back_from_a_decade_away() {
         FreeParameter::new("q1", q1 / 10.0).within(1e4, 1e6),
         FreeParameter::new("adhesion_peak_shear_stress", tau * 10.0),
     ];
-    let fit = fit_model(&ModelFitProblem {
-        entry: &example.entry,
-        fixed: &held,
-        compound: &example.compound,
-        surface: &example.surface,
-        data: &example.data,
-        parameters: &parameters,
-        residuals: ResidualForm::Log,
-    })
+    let fit = log_fit(
+        &example.entry,
+        &held,
+        (&example.compound, &example.surface),
+        &example.data,
+        &parameters,
+    )
     .unwrap();
     assert!(fit.all_identified(), "{:?}", fit.outcomes);
     assert_recovered(&fit, &[("q1", q1), ("adhesion_peak_shear_stress", tau)]);
@@ -256,16 +263,7 @@ fn kluppel_heinrich_fit(count: usize) {
         .zip(starts)
         .map(|(n, (start, lo, hi))| FreeParameter::new(*n, start).within(lo, hi))
         .collect();
-    let fit = fit_model(&ModelFitProblem {
-        entry: &entry,
-        fixed: &fixed,
-        compound: &compound,
-        surface: &surface,
-        data: &data,
-        parameters: &parameters,
-        residuals: ResidualForm::Log,
-    })
-    .unwrap();
+    let fit = log_fit(&entry, &fixed, (&compound, &surface), &data, &parameters).unwrap();
     assert!(fit.all_identified(), "{:?}", fit.outcomes);
     let truth: Vec<(&str, f64)> = names.iter().copied().zip(true_values).collect();
     assert_recovered(&fit, &truth);
@@ -283,17 +281,9 @@ fn bad_parameters_are_refused_naming_the_key() {
         })
         .collect();
     let error = |parameters: &[FreeParameter]| {
-        fit_model(&ModelFitProblem {
-            entry: &entry,
-            fixed: &fixed,
-            compound: &compound,
-            surface: &surface,
-            data: &data,
-            parameters,
-            residuals: ResidualForm::Log,
-        })
-        .unwrap_err()
-        .to_string()
+        log_fit(&entry, &fixed, (&compound, &surface), &data, parameters)
+            .unwrap_err()
+            .to_string()
     };
     let e = error(&[FreeParameter::new("q2", 1e5)]);
     assert!(
@@ -320,15 +310,13 @@ fn bad_parameters_are_refused_naming_the_key() {
     assert!(e.contains("at the start values") && e.contains("q1"), "{e}");
     // fewer points than parameters
     let few = &data[..1];
-    let e = fit_model(&ModelFitProblem {
-        entry: &entry,
-        fixed: &fixed,
-        compound: &compound,
-        surface: &surface,
-        data: few,
-        parameters: &[FreeParameter::new("q1", 1e5)],
-        residuals: ResidualForm::Log,
-    })
+    let e = log_fit(
+        &entry,
+        &fixed,
+        (&compound, &surface),
+        few,
+        &[FreeParameter::new("q1", 1e5)],
+    )
     .unwrap_err()
     .to_string();
     assert!(e.contains("1 measured points for 1 parameters"), "{e}");

@@ -88,6 +88,24 @@ pub fn noisy_friction(
         .collect()
 }
 
+/// [`noisy_friction`] of `entry` prepared with `options` for `compound` and `surface`.
+pub fn measured_friction(
+    entry: &ModelEntry,
+    options: &ModelOptions,
+    compound: &Compound,
+    surface: &Surface,
+    conditions: &[Conditions],
+    relative_noise: f64,
+    seed: u64,
+) -> Result<Vec<FrictionObservation>, FitError> {
+    let failure = |e: FrictionError| FitError::ModelFailure {
+        point: None,
+        message: e.to_string(),
+    };
+    let model = (entry.build)(options, compound, surface).map_err(failure)?;
+    noisy_friction(model.as_ref(), conditions, relative_noise, seed).map_err(failure)
+}
+
 /// The Persson round trip of issue 22: the Persson model of its catalog example
 /// (sbr_tread on the self-affine road) without flash heating, with Persson's shear law for
 /// the adhesive term, at 20 velocities (1e-7 to 1 m/s) × 3 temperatures (0, 20, 40 °C) and
@@ -128,18 +146,16 @@ impl PerssonRoundTrip {
         let (mut options, compound, surface) = catalog_example(&entry, "adhesion = \"persson\"")?;
         options.set("flash", OptionValue::Bool(false));
         let truth = with_truth(options.clone(), &Self::TRUTH.map(|(name, _)| name));
-        let model =
-            (entry.build)(&truth, &compound, &surface).map_err(|e| FitError::ModelFailure {
-                point: None,
-                message: e.to_string(),
-            })?;
         let conditions = conditions_grid(&logspace(1e-7, 1.0, 20), &[0.0, 20.0, 40.0], 3e5);
-        let data = noisy_friction(model.as_ref(), &conditions, Self::NOISE, seed).map_err(|e| {
-            FitError::ModelFailure {
-                point: None,
-                message: e.to_string(),
-            }
-        })?;
+        let data = measured_friction(
+            &entry,
+            &truth,
+            &compound,
+            &surface,
+            &conditions,
+            Self::NOISE,
+            seed,
+        )?;
         Ok(Self {
             entry,
             compound,
