@@ -30,7 +30,10 @@
 //!   [`MAX_RANGE_OPTIONS`] options (64 corners) per model.
 //!
 //! Each perturbed model (central differences: 2n, corners: 2ⁿ) is prepared once per
-//! instance and evaluated on the same sweeps as the central model, which is left alone:
+//! instance, through the model's builder ([`crate::friction::ModelBuilder`]: what does not
+//! depend on the options, such as Persson's angular tables, is prepared once for all of
+//! them, and the models are those of a preparation from scratch to the last bit), and
+//! evaluated on the same sweeps as the central model, which is left alone:
 //! the central μ is bit for bit that of the run without uncertainty. A point where a
 //! perturbed model gives no result has no band and a `band_status` with the reason; a
 //! point where the central model gives none has neither (its `status` says why).

@@ -549,3 +549,69 @@ fn persson_band_from_a_fitted_file_is_the_fits_prediction_band() {
         "{e}"
     );
 }
+
+/// Every number and status of a run, as bits, for comparisons to the last bit (NaN
+/// included).
+fn run_bits(plan: &Plan, values: &[ChunkValues]) -> (Vec<u64>, Vec<Option<String>>) {
+    let mut bits = Vec::new();
+    let mut statuses = Vec::new();
+    for v in values {
+        for p in &v.points {
+            bits.push(p.mu.to_bits());
+            bits.push(p.area_ratio.to_bits());
+            bits.extend(
+                p.contributions
+                    .iter()
+                    .chain(&p.diagnostics)
+                    .map(|x| x.to_bits()),
+            );
+            statuses.push(p.status.clone());
+        }
+        for b in v.bands.iter().flatten() {
+            bits.extend([b.low.to_bits(), b.high.to_bits()]);
+            statuses.push(b.status.clone());
+        }
+    }
+    assert_eq!(statuses.len(), 2 * plan.point_count());
+    (bits, statuses)
+}
+
+#[test]
+fn persson_bands_through_the_builder_are_those_prepared_from_scratch() {
+    // Persson's entry has a builder (it keeps the angular tables between preparations);
+    // the same catalog with the entry's builder removed prepares every swept and perturbed
+    // model from scratch. Both give the same central values and bands, to the last bit.
+    let product = Catalog::product();
+    let entries: Vec<ModelEntry> = product
+        .entries()
+        .iter()
+        .map(|e| ModelEntry {
+            builder: None,
+            ..*e
+        })
+        .collect();
+    assert!(product.get("persson").unwrap().builder.is_some());
+    let from_scratch = Catalog::from_entries(entries);
+    let head = "compound = \"builtin:sbr_tread\"\n[surface]\nself_affine = { hurst = 0.86, c0 = \"6.75e-16 m^4\", q0 = \"1.62e3 1/m\", q1 = \"1e6 1/m\" }\n[conditions]\nvelocities = \"1e-6 m/s:1 m/s:7\"\ntemperatures = [\"20 C\", \"60 C\"]\npressures = [300000.0]\n[models.persson]\nflash = false\nadhesion = \"persson\"\nq1 = \"2e5 1/m\"\nadhesion_peak_shear_stress = \"4 MPa\"\nadhesion_peak_velocity = \"1e-3 m/s\"\nadhesion_width = 0.08\n[sweep]\ngamma = [0.4, 0.6]\n";
+    for extra in [
+        "[uncertainty.persson]\nq1 = { standard_error = \"10 %\" }\nadhesion_peak_shear_stress = { standard_error = \"0.5 MPa\" }\n",
+        "[uncertainty.persson]\nq1 = [\"1.5e5 1/m\", \"3e5 1/m\"]\nadhesion_peak_velocity = { plus_minus = \"20 %\" }\n",
+    ] {
+        let text = format!("{head}{extra}");
+        let (plan, kept) = run_on(&parse_with(&text, Path::new("."), &product).unwrap(), &product, 2);
+        let (plain_plan, plain) = run_on(
+            &parse_with(&text, Path::new("."), &from_scratch).unwrap(),
+            &from_scratch,
+            2,
+        );
+        assert_eq!(plan.instances.len(), 2);
+        let (bits, statuses) = run_bits(&plan, &kept);
+        assert_eq!((bits, statuses), run_bits(&plain_plan, &plain), "{extra}");
+        let banded = kept
+            .iter()
+            .flat_map(|v| v.bands.iter().flatten())
+            .filter(|b| b.status.is_none() && b.low < b.high)
+            .count();
+        assert_eq!(banded, plan.point_count(), "{extra}");
+    }
+}

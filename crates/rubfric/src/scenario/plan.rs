@@ -23,7 +23,7 @@
 
 use super::band::Uncertainty;
 use super::file::{Scenario, SweepAxis};
-use crate::friction::{Catalog, CatalogError, ModelOptions, OptionValue};
+use crate::friction::{Catalog, CatalogError, ModelBuilder, ModelOptions, OptionValue};
 use crate::friction::{Conditions, FrictionModel, FrictionResult, PointResult, Sweep};
 use crate::material::Compound;
 use crate::surface::Surface;
@@ -585,9 +585,32 @@ impl Plan {
                 wanted.push((choice.name.clone(), options, combo, label));
             }
         }
+        // One builder per model of the scenario for every preparation of it (the swept
+        // values, the perturbations of its band): it keeps what does not depend on the
+        // options (Persson's angular tables) and gives the models a preparation from
+        // scratch gives, to the last bit ([`ModelBuilder`]).
+        let mut builders: Vec<(&str, Box<dyn ModelBuilder + '_>)> = Vec::new();
+        for choice in &scenario.models {
+            if !builders.iter().any(|(name, _)| *name == choice.name) {
+                let entry = catalog.get(&choice.name)?;
+                builders.push((&choice.name, entry.builder(compound, surface)));
+            }
+        }
+        let prepare = |name: &str, options: &ModelOptions| {
+            let (_, builder) = builders
+                .iter()
+                .find(|(n, _)| *n == name)
+                .unwrap_or_else(|| unreachable!("a builder per model of the scenario"));
+            builder
+                .build(options)
+                .map_err(|source| CatalogError::Build {
+                    name: name.to_string(),
+                    source,
+                })
+        };
         let built: Vec<Result<Box<dyn FrictionModel>, CatalogError>> = wanted
             .par_iter()
-            .map(|(name, options, _, _)| catalog.build(name, options, compound, surface))
+            .map(|(name, options, _, _)| prepare(name, options))
             .collect();
         // the perturbed models of every band, in instance order
         let uncertainties: Vec<Option<&Uncertainty>> = wanted
@@ -619,7 +642,7 @@ impl Plan {
             .collect();
         let built_perturbed: Vec<Result<Box<dyn FrictionModel>, CatalogError>> = perturbed
             .par_iter()
-            .map(|(i, _, options)| catalog.build(&wanted[*i].0, options, compound, surface))
+            .map(|(i, _, options)| prepare(&wanted[*i].0, options))
             .collect();
         let mut bands: Vec<Option<InstanceBand>> = uncertainties
             .iter()
