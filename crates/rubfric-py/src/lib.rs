@@ -17,13 +17,12 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyBytes, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use pyo3::IntoPyObjectExt;
 use rubfric::fit::{
-    build_master_curve as build_master_curve_engine, fit_model, BuiltShift, FitError,
-    FreeParameter, FrictionObservation, ModelFitProblem, ParameterOutcome, ResidualForm, ShiftLaw,
-    SuperpositionOptions, VerticalShiftRule, DEFAULT_PHASE_TOLERANCE_DEG,
+    build_master_curve as build_master_curve_engine, fit_model, free_parameters,
+    observations as fit_observations, BoundValue, BuiltShift, FitArgumentError, FitError,
+    ModelFitProblem, ParameterOutcome, ResidualForm, ShiftLaw, StatedBound, SuperpositionOptions,
+    VerticalShiftRule, DEFAULT_PHASE_TOLERANCE_DEG,
 };
-use rubfric::friction::{
-    Catalog, CatalogError, Conditions, FrictionError, OptionKind, OptionSpec, OptionValue,
-};
+use rubfric::friction::{Catalog, CatalogError, Conditions, FrictionError, OptionKind};
 use rubfric::io::calibrated::{compound_toml, fitted_toml, master_curve_csv, shift_table_csv};
 use rubfric::io::compound::{parse_compound_with, resolve_compound_with};
 use rubfric::io::files::{InputFile, InputFiles};
@@ -32,8 +31,8 @@ use rubfric::io::sweeps::read_sweeps;
 use rubfric::material::{compound_warnings, Compound, PronyFitOptions};
 use rubfric::scenario::results::Cell;
 use rubfric::scenario::{
-    parse_scenario, velocity_range, ChunkValues, Instance, Plan, PlanError, PlanSize, PointValues,
-    ResultsTable, RunError,
+    parse_scenario, velocity_range, BandValues, ChunkValues, Instance, Plan, PlanError, PlanSize,
+    PointValues, ResultsTable, RunError,
 };
 use rubfric::surface::input::parse_surface_table;
 use rubfric::surface::psd::{Convention, PsdKind};
@@ -195,11 +194,17 @@ type FileState = Vec<(String, Option<Vec<u8>>)>;
 /// A table for Python: column names and one column each (an array or a list of str).
 type TableObject = (Vec<String>, Vec<Py<PyAny>>);
 
-/// One chunk's values for Python: an array (one row per velocity) and the statuses.
-type ChunkObject = (Py<PyAny>, Vec<Option<String>>);
+/// One chunk's values for Python: an array (one row per velocity: mu, area_ratio, the
+/// contributions, the diagnostics, and for an instance with a band its low and high end),
+/// the statuses, and for an instance with a band the band statuses.
+type ChunkObject = (Py<PyAny>, Vec<Option<String>>, Option<Vec<Option<String>>>);
 
-/// One chunk's values back from Python.
-type ChunkInput<'py> = (PyReadonlyArray2<'py, f64>, Vec<Option<String>>);
+/// One chunk's values back from Python, as [`ChunkObject`] gives them.
+type ChunkInput<'py> = (
+    PyReadonlyArray2<'py, f64>,
+    Vec<Option<String>>,
+    Option<Vec<Option<String>>>,
+);
 
 fn files_state(files: &[InputFile]) -> FileState {
     files
@@ -977,12 +982,6 @@ impl PyPlan {
                 let files = input_files(&files.unwrap_or_default());
                 let scenario = parse_scenario(&text, &base, &catalog)
                     .map_err(|e| bad_input(format!("scenario: {e}")))?;
-                if let Some(m) = scenario.models.iter().find(|m| m.uncertainty.is_some()) {
-                    return Err(bad_input(format!(
-                        "scenario: [uncertainty.{}]: sensitivity bands are computed by `rubfric run`; the Python API does not give them yet (remove the [uncertainty] section here)",
-                        m.name
-                    )));
-                }
                 let compound = scenario
                     .load_compound_with(&files)
                     .map_err(|e| bad_input(format!("scenario: {e}")))?;
@@ -1066,9 +1065,10 @@ impl PyPlan {
         self.plan.point_count()
     }
 
-    /// Computes the chunks `indices`: for each, (values, status): values an array of one
-    /// row per velocity (mu, area_ratio, the contributions, the diagnostics of its model),
-    /// status one str or None per velocity.
+    /// Computes the chunks `indices`: for each, (values, status, band_status): values an
+    /// array of one row per velocity (mu, area_ratio, the contributions, the diagnostics of
+    /// its model, then mu_low and mu_high where its model has an uncertainty), status one
+    /// str or None per velocity, band_status the same for the band (None without one).
     #[pyo3(signature = (indices, threads=None))]
     fn evaluate(
         &self,
@@ -1122,17 +1122,24 @@ impl PyPlan {
             )));
         }
         let mut out = Vec::with_capacity(chunks.len());
-        for (k, (values, status)) in chunks.into_iter().enumerate() {
+        for (k, (values, status, band_status)) in chunks.into_iter().enumerate() {
             let instance = &plan.instances[plan.chunks[k].instance];
             let (nc, nd) = (
                 instance.contribution_names.len(),
                 instance.diagnostic_names.len(),
             );
+            let banded = instance.uncertainty().is_some();
+            let width = 2 + nc + nd + if banded { 2 } else { 0 };
             let shape = values.shape().to_vec();
-            if shape != [plan.velocities.len(), 2 + nc + nd] || status.len() != shape[0] {
+            let rows = plan.velocities.len();
+            if shape != [rows, width]
+                || status.len() != rows
+                || band_status.as_ref().map(Vec::len) != banded.then_some(rows)
+            {
                 return Err(bad_input(format!(
-                    "chunk {k}: values of shape {shape:?} and {} statuses do not fit the plan",
-                    status.len()
+                    "chunk {k}: values of shape {shape:?}, {} statuses and {} band statuses do not fit the plan",
+                    status.len(),
+                    band_status.as_ref().map_or_else(|| "no".into(), |b| b.len().to_string())
                 )));
             }
             let array = values.as_array();
@@ -1146,15 +1153,24 @@ impl PyPlan {
                         mu: row[0],
                         area_ratio: row[1],
                         contributions: row.iter().skip(2).take(nc).copied().collect(),
-                        diagnostics: row.iter().skip(2 + nc).copied().collect(),
+                        diagnostics: row.iter().skip(2 + nc).take(nd).copied().collect(),
                         status: None,
                     },
                 })
                 .collect();
-            out.push(ChunkValues {
-                points,
-                bands: None,
+            let bands = band_status.map(|band_status| {
+                array
+                    .rows()
+                    .into_iter()
+                    .zip(band_status)
+                    .map(|(row, status)| BandValues {
+                        low: row[width - 2],
+                        high: row[width - 1],
+                        status,
+                    })
+                    .collect()
             });
+            out.push(ChunkValues { points, bands });
         }
         Ok(out)
     }
@@ -1164,18 +1180,27 @@ fn chunk_object(py: Python<'_>, chunk: &ChunkValues) -> PyResult<ChunkObject> {
     let width = chunk
         .points
         .first()
-        .map_or(2, |p| 2 + p.contributions.len() + p.diagnostics.len());
+        .map_or(2, |p| 2 + p.contributions.len() + p.diagnostics.len())
+        + if chunk.bands.is_some() { 2 } else { 0 };
     let mut flat = Vec::with_capacity(chunk.points.len() * width);
-    for p in &chunk.points {
+    for (k, p) in chunk.points.iter().enumerate() {
         flat.push(p.mu);
         flat.push(p.area_ratio);
         flat.extend(&p.contributions);
         flat.extend(&p.diagnostics);
+        if let Some(bands) = &chunk.bands {
+            flat.push(bands[k].low);
+            flat.push(bands[k].high);
+        }
     }
     let array = PyArray1::from_vec(py, flat).reshape([chunk.points.len(), width])?;
     Ok((
         array.into_any().unbind(),
         chunk.points.iter().map(|p| p.status.clone()).collect(),
+        chunk
+            .bands
+            .as_ref()
+            .map(|b| b.iter().map(|b| b.status.clone()).collect()),
     ))
 }
 
@@ -1383,45 +1408,32 @@ fn build_master_curve<'py>(
     )
 }
 
-/// A bound of `spec`: a number (SI) or a string with its unit where it has one.
-fn bound_value(spec: &OptionSpec, at: &str, value: &Bound<'_, PyAny>) -> PyResult<f64> {
-    if value.is_instance_of::<PyString>() {
-        let text: String = value.extract()?;
-        return match spec.kind {
-            // a bound may lie outside the option's range (it is cut to it): the kind only
-            OptionKind::Quantity(kind) => units::parse(&text, kind).map_err(|e| e.to_string()),
-            _ => text
-                .trim()
-                .parse::<f64>()
-                .map_err(|_| format!("'{text}' is not a number")),
-        }
-        .map_err(|e| bad_input(format!("{at}: {e}")));
-    }
-    if value.is_instance_of::<PyBool>() {
-        return Err(bad_input(format!("{at}: expected a number, got a bool")));
-    }
-    value
-        .extract::<f64>()
-        .map_err(|_| bad_input(format!("{at}: expected a number or a str with a unit")))
+/// One end of a bound from Python: a number (SI) or a string with its unit where the
+/// option has one.
+enum BoundEnd {
+    Text(String),
+    Number(f64),
 }
 
-/// The value of a condition for every point: the table's column or the argument, exactly
-/// one of them.
-fn condition(
-    given: Option<f64>,
-    has_column: bool,
-    what: &str,
-    source: &str,
-) -> PyResult<Option<f64>> {
-    match (given, has_column) {
-        (Some(_), true) => Err(bad_input(format!(
-            "{what}: {source} has a {what} column; give one or the other"
-        ))),
-        (Some(x), false) => Ok(Some(x)),
-        (None, true) => Ok(None),
-        (None, false) => Err(bad_input(format!(
-            "{source}: the table has no {what} column; add one or give {what}="
-        ))),
+impl BoundEnd {
+    fn of(at: &str, value: &Bound<'_, PyAny>) -> PyResult<Self> {
+        if value.is_instance_of::<PyString>() {
+            return Ok(BoundEnd::Text(value.extract()?));
+        }
+        if value.is_instance_of::<PyBool>() {
+            return Err(bad_input(format!("{at}: expected a number, got a bool")));
+        }
+        value
+            .extract::<f64>()
+            .map(BoundEnd::Number)
+            .map_err(|_| bad_input(format!("{at}: expected a number or a str with a unit")))
+    }
+
+    fn stated(&self) -> BoundValue<'_> {
+        match self {
+            BoundEnd::Text(t) => BoundValue::Text(t),
+            BoundEnd::Number(x) => BoundValue::Number(*x),
+        }
     }
 }
 
@@ -1457,72 +1469,33 @@ fn fit<'py>(
         }
     };
     let table = read_friction_data(&data).map_err(|e| bad_input(format!("{source}: {e}")))?;
-    let temperature = condition(temperature, table.has_temperature, "temperature", &source)?;
-    let pressure = condition(pressure, table.has_pressure, "pressure", &source)?;
-    let observations: Vec<FrictionObservation> = table
-        .points
-        .iter()
-        .map(|p| FrictionObservation {
-            conditions: Conditions {
-                velocity: p.velocity,
-                temperature: p.temperature.or(temperature).unwrap_or(f64::NAN),
-                pressure: p.pressure.or(pressure).unwrap_or(f64::NAN),
-                standstill_time: p.standstill_time,
-            },
-            mu: p.mu,
-        })
-        .collect();
+    let observations = fit_observations(&table, temperature, pressure).map_err(|e| match e {
+        FitArgumentError::ConditionTwice(what) => bad_input(format!("{what}: {source}: {e}")),
+        other => bad_input(format!("{source}: {other}")),
+    })?;
 
     let mut fixed = model_options(entry, options)?;
-    let mut free = Vec::new();
-    if parameters.is_empty() {
-        return Err(bad_input("parameters: name at least one option to fit"));
-    }
-    for name in &parameters {
-        let start = match (entry.option(name), fixed.get(name)) {
-            (Some(spec), None)
-                if matches!(spec.kind, OptionKind::Number | OptionKind::Quantity(_)) =>
-            {
-                return Err(bad_input(format!(
-                    "parameters: give the start value of {name} as the option {name}=VALUE{}",
-                    match spec.kind {
-                        OptionKind::Quantity(kind) =>
-                            format!(" (with a unit, e.g. \"... {}\")", kind.si_unit()),
-                        _ => String::new(),
-                    }
-                )))
-            }
-            (_, Some(OptionValue::Number(x))) => *x,
-            // unknown or not a number: the fit says which
-            _ => f64::NAN,
-        };
-        free.push(FreeParameter::new(name, start));
-    }
-    for (key, low, high) in &bounds {
-        let at = format!("bounds[{key}]");
-        let Some(p) = free.iter_mut().find(|p| &p.name == key) else {
-            return Err(bad_input(format!(
-                "{at}: '{key}' is not among the parameters ({})",
-                parameters.join(", ")
-            )));
-        };
-        let spec = entry.option(key).ok_or_else(|| {
-            bad_input(format!(
-                "{at}: model '{}' has no option '{key}'",
-                entry.name
-            ))
+    let ends = bounds
+        .iter()
+        .map(|(key, low, high)| {
+            let at = format!("bounds[{key}]");
+            Ok((key, BoundEnd::of(&at, low)?, BoundEnd::of(&at, high)?))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let stated: Vec<StatedBound<'_>> = ends
+        .iter()
+        .map(|(key, low, high)| StatedBound {
+            key,
+            low: low.stated(),
+            high: high.stated(),
+        })
+        .collect();
+    let names: Vec<&str> = parameters.iter().map(String::as_str).collect();
+    let free =
+        free_parameters(entry, &names, &mut fixed, &stated).map_err(|e| match e.bound_key() {
+            Some(key) => bad_input(format!("bounds[{key}]: {e}")),
+            None => bad_input(format!("parameters: {e}")),
         })?;
-        let (lo, hi) = (bound_value(spec, &at, low)?, bound_value(spec, &at, high)?);
-        if !(lo < hi) {
-            return Err(bad_input(format!(
-                "{at}: the bounds are inverted: low {lo:e} is not below high {hi:e}"
-            )));
-        }
-        *p = p.clone().within(lo, hi);
-    }
-    for p in &free {
-        fixed.remove(&p.name);
-    }
 
     let (compound, surface) = (Arc::clone(&compound.compound), Arc::clone(&surface.surface));
     let (result, text) = py.detach(|| {

@@ -441,7 +441,8 @@ def run(scenario: Any, out: Optional[Union[str, os.PathLike]] = None, threads: O
         *, force: bool = False, resume: bool = False, strict: bool = False,
         max_points: Optional[int] = None, as_arrays: bool = False):
     """Runs a scenario (a TOML file or a dict with its keys) as ``rubfric run`` does and
-    returns its results table (the columns of ``results.csv``).
+    returns its results table (the columns of ``results.csv``; with ``[uncertainty.MODEL]``
+    the sensitivity band too: ``mu_low``, ``mu_high`` and ``band_status``).
 
     With ``out``, writes the run directory ``rubfric run --out OUT`` writes, by the CLI's
     own code: ``results.csv``, ``summary.json``, the plots and ``index.html`` the scenario's

@@ -5,7 +5,9 @@ temperature, pressure and parameter value), maps them on the cluster and assembl
 results table; :func:`friction` does the same for a large broadcast grid. The result is
 identical, row for row and bit for bit, to :func:`rubfric.run` / :func:`rubfric.friction`:
 every chunk is computed by the same engine code wherever it runs, and the table is laid
-out by the engine on the client.
+out by the engine on the client. A scenario's sensitivity bands (``[uncertainty.MODEL]``)
+travel with their chunks: the band at a point needs only the perturbed models at that
+point, which every worker prepares with the plan.
 
 The scenario's inputs (its text, and the bytes of the compound, surface and table files it
 read on the client) are scattered to every worker once; each worker process prepares the
@@ -111,8 +113,8 @@ class Run:
     def result(self, as_arrays: bool = False):
         """The results table (waits for the tasks; lost ones are recomputed by Dask)."""
         results = _wait(self.client, self.futures, self._progress)
-        chunks = [(np.require(values, dtype=np.float64, requirements=["C", "A"]), status)
-                  for batch in results for values, status in batch]
+        chunks = [(np.require(values, dtype=np.float64, requirements=["C", "A"]), status, band_status)
+                  for batch in results for values, status, band_status in batch]
         return _table(*self._layout.result().table(chunks), as_arrays)
 
 
