@@ -25,6 +25,12 @@ pub type BuilderFn = for<'a> fn(&'a Compound, &'a Surface) -> Box<dyn ModelBuild
 /// trial parameters of a fit), keeping between preparations what does not depend on the
 /// options. Each model it builds equals the entry's [`ModelEntry::build`] of the same
 /// options, compound and surface to the last bit.
+///
+/// One builder serves preparations running in parallel on the rayon pool (a fit's Jacobian
+/// columns, the instances and perturbed models of a scenario's plan). What it keeps behind
+/// a once-initialised cell must be computed without rayon work: a thread waiting inside
+/// the initialiser for a parallel job may be handed another preparation, which would wait
+/// on the same cell.
 pub trait ModelBuilder: Send + Sync {
     /// The model prepared with `options`.
     fn build(&self, options: &ModelOptions) -> Result<Box<dyn FrictionModel>, FrictionError>;
