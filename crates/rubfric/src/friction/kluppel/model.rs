@@ -44,13 +44,31 @@
 //! tread compound's μ_H on the paper's tracks is of the order of its Figs. 6-7
 //! (validation.md). `⟨z_p⟩` here is the GW mean penetration of the summits in contact,
 //! `⟨z_p⟩ = σ̃_s F₁(t_s)/F₀(t_s)` (Eqs. 3-4 per contact), so that the load enters through
-//! `d_s` as the paper says below Eq. 17. **Open:** the seed does print a law, Eq. 24,
-//! `⟨z_p⟩ = σ̃ F₁(d/σ̃)` with `F₁` of Eq. 25 (the profile's penetrated volume per nominal
-//! area, no `1/F₀`; the review's Eq. 29 gives `π ξ∥ σ₀/E'(ω_min)` instead). With the strain
-//! `z/⟨δ⟩` above (`μ_H ∝ 1/⟨δ⟩`) Eq. 24 would make `μ_H` diverge faster still at low load;
-//! with `⟨δ⟩` in the numerator, as Eq. 23 is printed, both published laws make `⟨δ⟩/σ₀`
-//! nearly load-independent. Which pairing the paper means is not settled here
-//! (validation.md, Range).
+//! `d_s` as the paper says below Eq. 17.
+//!
+//! **Open: the pairing of `⟨δ⟩` and `⟨z_p⟩`, and Fig. 6a.** The seed prints a `⟨z_p⟩` law,
+//! Eq. 24, `⟨z_p⟩ = σ̃ F₁(d/σ̃)` with `F₁` of Eq. 25 (the profile's penetrated volume per
+//! nominal area, no `1/F₀`), and Eq. 23 with `⟨δ⟩` in the numerator; the review's Eq. 29
+//! gives `⟨z_p⟩ = π ξ∥ σ₀/E'(ω_min)`. Read that way, Eq. 23 needs a strain length `L` that
+//! does not depend on the load (`ε = z/L`). Three pairings were measured against Figs. 6a/6b
+//! (μ_H rising with load 0.1 → 0.6 MPa on the blunt track, falling on the sharp one;
+//! 20 °C, 0.1 mm/s..1 m/s, s = 1.0-1.2, `z_max` = 2-5 σ̃; validation.md has the table):
+//!
+//! | reading | μ_H ∝ | μ_H(0.6 MPa)/μ_H(0.1 MPa), blunt | sharp |
+//! |---|---|---|---|
+//! | this model: strain `z/⟨δ⟩`, per-contact `⟨z_p⟩` | `J/(σ₀ ⟨z_p⟩)` | 0.08-0.10 | 0.07-0.09 |
+//! | `⟨δ⟩` in the numerator, Eq. 24 | `J F₁(d/σ̃)/(E*(ω_min) F_{3/2}(d_s/σ̃_s))` | 0.78-1.14 | 0.79-1.19 |
+//! | `⟨δ⟩` in the numerator, review Eq. 29 | `J/E'(ω_min)` | 1.01-1.08 | 1.02-1.13 |
+//!
+//! (`J = ∫ω E'' S_z dω`, which grows by 2-11 % over the sixfold load as `λ_min` falls;
+//! `E*` the modulus norm.) The second rises only where it rises on both tracks (s = 1.2,
+//! `z_max` = 5 σ̃); on a denser grid no setting makes the blunt track rise while the sharp
+//! one falls. None gives the opposite signs of the two figures with Gaussian heights, so
+//! none is adopted over the other on that ground; this model keeps the first, for the
+//! Conclusions' remark above (`μ_H ∝ 1/⟨δ⟩`). The second is the only one in which the
+//! track's height distribution sets the sign, as the paper says of its Eq. 5 and of
+//! Figs. 6a/6b; with a measured `φ(z)` (its Fig. 3) instead of a Gaussian it could give
+//! both — not available from three descriptors.
 //!
 //! **Adhesion**: [`ShearLaw::Kluppel`] with the compound's `[adhesion.kluppel]` parameters,
 //! times the true contact area `A_c/A₀` of Eq. 17, over `σ₀` (review Eq. 31).

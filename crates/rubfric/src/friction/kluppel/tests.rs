@@ -229,7 +229,8 @@ fn states(m: &KluppelHeinrichModel, v: f64, t: f64, loads: &[f64]) -> Vec<Kluppe
 /// less than `σ₀ ⟨z_p⟩`, so μ_H falls. The paper ties the sign of the load dependence to the
 /// shape of the measured height distribution (its Eq. 5 and the text below it: Gaussian
 /// heights give a nearly load-independent GW friction, other shapes either sign); the
-/// blunt track's distribution (its Fig. 3) is not among the descriptors.
+/// blunt track's distribution (its Fig. 3) is not among the descriptors. The two other
+/// readings of Eqs. 23-25: `no_reading_of_eqs_23_to_25_gives_opposite_signs_with_gaussian_heights`.
 #[test]
 fn fig6a_rise_with_load_is_not_obtained_with_gaussian_heights() {
     let m = model(blunt(), KluppelOptions::default());
@@ -272,6 +273,49 @@ fn fig6a_rise_with_load_is_not_obtained_with_gaussian_heights() {
             .collect();
         eprintln!("blunt s {s} z_max {h} sigma: mu_H {mu:.4?}");
         assert!(mu[2] < mu[0], "s {s}, z_max {h}: {mu:?}");
+    }
+}
+
+/// Figs. 6a and 6b together under the two other readings of Eqs. 23-25 (model.rs, "Open"),
+/// computed here from the model's contact state and its spectrum integral `J`: with `⟨δ⟩`
+/// in Eq. 23's numerator, as printed, and a load-independent strain length `L` (`ε = z/L`;
+/// the sign does not depend on `L`, here `ξ⊥`),
+/// (B) Eq. 24's `⟨z_p⟩ = σ̃ F₁(d/σ̃)` gives `μ_H ∝ F₁(d/σ̃) J/(|E*(ω_min)| F_{3/2}(d_s/σ̃_s))`,
+/// Eq. 5's ratio: it *falls* slightly with load on both tracks (Gaussian heights);
+/// (C) the review's Eq. 29, `⟨z_p⟩ = π ξ∥ σ₀/E'(ω_min)`, gives `μ_H ∝ J/E'(ω_min)`, which
+/// *rises* with `J` on both. No reading gives the figures' opposite signs with the
+/// Gaussian heights that three descriptors imply (validation.md, table of the readings).
+#[test]
+fn no_reading_of_eqs_23_to_25_gives_opposite_signs_with_gaussian_heights() {
+    use crate::contact::greenwood_williamson::gw_function;
+    let loads = [1e5, 3e5, 6e5];
+    let b = 50.0;
+    for (name, road) in [("blunt", blunt()), ("sharp", sharp())] {
+        let m = model(road, KluppelOptions::default());
+        let storage = |w: f64| tread().at_temperature(T_REF).unwrap().modulus(w).storage;
+        for v in [1e-4, 1e-3, 1e-2, 1e-1, 1.0] {
+            let (mut eq24, mut eq29) = (Vec::new(), Vec::new());
+            for (s, p) in states(&m, v, T_REF, &loads).iter().zip(loads) {
+                let c = s.contact;
+                let j = 2.0 * PI * s.mu_hysteresis * p * v * b * c.mean_penetration;
+                let per_strain = j / (2.0 * PI * p * v * road.xi_perp.powi(2));
+                let zp_24 = road.profile_std() * gw_function(1.0, c.profile_separation).unwrap();
+                let zp_29 = PI * road.xi_par * p / storage(c.omega_min);
+                eq24.push(b * zp_24 * per_strain);
+                eq29.push(b * zp_29 * per_strain);
+            }
+            eprintln!("{name} v {v}: (B) Eq. 24 {eq24:.4?}, (C) Eq. 29 {eq29:.4?}");
+            assert!(
+                eq24[1] < eq24[0] && eq24[2] < eq24[1],
+                "{name} v {v}: {eq24:?}"
+            );
+            assert!(
+                eq29[1] > eq29[0] && eq29[2] > eq29[1],
+                "{name} v {v}: {eq29:?}"
+            );
+            // (B) stays within 20 % over the sixfold load: Eq. 5's Gaussian near-constancy
+            assert!(eq24[2] / eq24[0] > 0.8, "{name} v {v}: {eq24:?}");
+        }
     }
 }
 
