@@ -440,7 +440,7 @@ pub fn parse_compound_with(
             read_dma(&bytes, poisson_ratio).map_err(|e: DmaError| referenced(e.to_string()))?;
         if m.smooth == Some(true) {
             let fit = fit_prony(
-                &dma.omega,
+                dma.omega(),
                 &dma.storage,
                 &dma.loss,
                 PronyFitOptions::default(),
@@ -449,7 +449,7 @@ pub fn parse_compound_with(
             Arc::new(fit.series)
         } else {
             let curve =
-                MasterCurve::with_extrapolation(dma.omega, dma.storage, dma.loss, extrapolation)
+                MasterCurve::with_extrapolation(dma.abscissa, dma.storage, dma.loss, extrapolation)
                     .map_err(|e| referenced(e.to_string()))?;
             Arc::new(curve)
         }
@@ -697,7 +697,7 @@ fn temperature_sweep(
         read_temperature_sweep(&bytes, poisson_ratio).map_err(|e| referenced(e.to_string()))?;
     let lines = table.lines.clone();
     TemperatureSweep::new(
-        table.temperature,
+        table.abscissa,
         table.storage,
         table.loss,
         frequency,

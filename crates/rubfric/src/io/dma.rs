@@ -39,6 +39,7 @@ use super::text::{decode, TextError};
 use crate::material::{shear_to_young, ComplexModulus, MasterCurve, MaterialError};
 use crate::units::{unit_factor, Kind};
 use std::f64::consts::TAU;
+use std::marker::PhantomData;
 use thiserror::Error;
 
 /// Why a DMA table cannot be read.
@@ -109,11 +110,24 @@ pub enum DmaError {
     BadPoissonRatio(f64),
 }
 
-/// A master curve read from a DMA table, in Young's moduli at angular frequencies.
+impl From<SyntaxError> for DmaError {
+    fn from(e: SyntaxError) -> Self {
+        DmaError::Syntax {
+            line: e.line,
+            reason: e.reason,
+        }
+    }
+}
+
+/// Young's moduli read from a DMA table, one row per value of the abscissa `A` that orders
+/// the table: [`AngularFrequency`] for a master curve ([`DmaTable`], [`parse_dma`]),
+/// [`Temperature`] for a sweep at one frequency ([`TemperatureSweepTable`],
+/// [`parse_temperature_sweep`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct DmaTable {
-    /// Angular frequencies ω, rad/s.
-    pub omega: Vec<f64>,
+pub struct ModulusTable<A> {
+    /// The abscissa of each row in SI, strictly increasing: angular frequency ω in rad/s
+    /// ([`DmaTable::omega`]) or temperature in K ([`TemperatureSweepTable::temperature`]).
+    pub abscissa: Vec<f64>,
     /// Storage moduli E', Pa.
     pub storage: Vec<f64>,
     /// Loss moduli E'', Pa.
@@ -122,24 +136,55 @@ pub struct DmaTable {
     pub lines: Vec<usize>,
     /// `true` if the file gave shear moduli (converted with `E = 2(1+ν)G`).
     pub from_shear: bool,
+    ordered_by: PhantomData<A>,
 }
 
+/// The abscissa of a master curve: angular frequency ω, rad/s.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AngularFrequency {}
+
+/// The abscissa of a sweep at one frequency: temperature, K.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Temperature {}
+
+/// A master curve read from a DMA table, in Young's moduli at angular frequencies.
+pub type DmaTable = ModulusTable<AngularFrequency>;
+
+/// A temperature sweep at one frequency read from a table (module documentation, the
+/// same columns with a temperature in place of the frequency), in Young's moduli.
+pub type TemperatureSweepTable = ModulusTable<Temperature>;
+
 impl DmaTable {
+    /// Angular frequencies ω, rad/s.
+    pub fn omega(&self) -> &[f64] {
+        &self.abscissa
+    }
+
     /// The table as a [`MasterCurve`] (PCHIP in log-log), mapping a bad point back to its
     /// source line.
     pub fn to_master_curve(&self) -> Result<MasterCurve, DmaError> {
-        MasterCurve::new(self.omega.clone(), self.storage.clone(), self.loss.clone()).map_err(|e| {
-            match e {
-                MaterialError::BadPoint { index, reason } => DmaError::BadValue {
-                    line: self.lines.get(index).copied().unwrap_or(0),
-                    reason,
-                },
-                other => DmaError::BadValue {
-                    line: 0,
-                    reason: other.to_string(),
-                },
-            }
+        MasterCurve::new(
+            self.abscissa.clone(),
+            self.storage.clone(),
+            self.loss.clone(),
+        )
+        .map_err(|e| match e {
+            MaterialError::BadPoint { index, reason } => DmaError::BadValue {
+                line: self.lines.get(index).copied().unwrap_or(0),
+                reason,
+            },
+            other => DmaError::BadValue {
+                line: 0,
+                reason: other.to_string(),
+            },
         })
+    }
+}
+
+impl TemperatureSweepTable {
+    /// Temperatures, K.
+    pub fn temperature(&self) -> &[f64] {
+        &self.abscissa
     }
 }
 
@@ -288,6 +333,12 @@ pub(crate) fn header_cells(table: &Table) -> Result<Vec<(String, Option<String>)
     Ok(cells)
 }
 
+/// The names of a header's cells, for an error that lists them.
+pub(crate) fn column_names(cells: &[(String, Option<String>)]) -> String {
+    let names: Vec<&str> = cells.iter().map(|c| c.0.as_str()).collect();
+    names.join(", ")
+}
+
 impl ModulusColumns {
     /// The frequency and modulus columns of a header (line `header_line`).
     pub(crate) fn from_header(
@@ -357,11 +408,7 @@ impl ModulusColumns {
             columns.push((index, role, factor));
         }
         let find = |pred: fn(Role) -> bool| columns.iter().find(|(_, r, _)| pred(*r)).copied();
-        let found = cells
-            .iter()
-            .map(|c| c.0.clone())
-            .collect::<Vec<_>>()
-            .join(", ");
+        let found = column_names(&cells);
         let frequency = find(|r| matches!(r, Role::Frequency { .. }));
         if frequency.is_none() && frequency_column == FrequencyColumn::Required {
             return Err(DmaError::MissingColumn {
@@ -433,15 +480,10 @@ impl ModulusColumns {
         let (index, _, factor) = self.frequency.ok_or_else(|| DmaError::MissingColumn {
             line,
             what: "frequency".into(),
-            found: self.found(),
+            found: column_names(&self.cells),
         })?;
         let omega = self.cell(fields, line, index, factor)?;
         Ok((omega, modulus))
-    }
-
-    fn found(&self) -> String {
-        let names: Vec<&str> = self.cells.iter().map(|c| c.0.as_str()).collect();
-        names.join(", ")
     }
 
     /// The number in column `index` of a row, times `factor` (to SI).
@@ -511,41 +553,7 @@ impl ModulusColumns {
 
 /// Parses the text of a DMA table. `poisson_ratio` converts shear moduli to Young's.
 pub fn parse_dma(text: &str, poisson_ratio: f64) -> Result<DmaTable, DmaError> {
-    let syntax = |e: SyntaxError| DmaError::Syntax {
-        line: e.line,
-        reason: e.reason,
-    };
-    let table = Table::open(text, DIALECT)
-        .map_err(syntax)?
-        .ok_or(DmaError::NoHeader)?;
-    let cells = header_cells(&table)?;
-    let columns = ModulusColumns::from_header(
-        cells,
-        table.header.line,
-        table.delimiter,
-        poisson_ratio,
-        FrequencyColumn::Required,
-    )?;
-    let mut curve = DmaTable {
-        omega: vec![],
-        storage: vec![],
-        loss: vec![],
-        lines: vec![],
-        from_shear: columns.from_shear,
-    };
-    for row in table {
-        let Record { line, fields } = row.map_err(syntax)?;
-        let (omega, modulus) = columns.read_row(&fields, line)?;
-        curve.omega.push(omega);
-        curve.storage.push(modulus.storage);
-        curve.loss.push(modulus.loss);
-        curve.lines.push(line);
-    }
-    if curve.omega.len() < 2 {
-        return Err(DmaError::TooFewRows {
-            found: curve.omega.len(),
-        });
-    }
+    let curve = parse_table(text, poisson_ratio, RowOrder::Frequency)?;
     // Value checks with line numbers (the same rules as MasterCurve::new).
     curve.to_master_curve()?;
     Ok(curve)
@@ -554,6 +562,111 @@ pub fn parse_dma(text: &str, poisson_ratio: f64) -> Result<DmaTable, DmaError> {
 /// Reads a DMA table from bytes (checks for binary data, empty input and size first).
 pub fn read_dma(bytes: &[u8], poisson_ratio: f64) -> Result<DmaTable, DmaError> {
     parse_dma(&decode(bytes)?, poisson_ratio)
+}
+
+/// Parses the text of a temperature sweep: a temperature column ([`temperature_column`],
+/// required) and the modulus columns of a DMA table; a frequency column, if any, is ignored
+/// (the sweep's frequency is stated by the compound file). Temperatures must increase
+/// strictly and moduli be positive and finite; errors name the line.
+pub fn parse_temperature_sweep(
+    text: &str,
+    poisson_ratio: f64,
+) -> Result<TemperatureSweepTable, DmaError> {
+    parse_table(text, poisson_ratio, RowOrder::Temperature)
+}
+
+/// Reads a temperature sweep from bytes (checks for binary data, empty input and size
+/// first).
+pub fn read_temperature_sweep(
+    bytes: &[u8],
+    poisson_ratio: f64,
+) -> Result<TemperatureSweepTable, DmaError> {
+    parse_temperature_sweep(&decode(bytes)?, poisson_ratio)
+}
+
+/// The column that orders the rows of a table read by [`parse_table`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum RowOrder {
+    /// A frequency column: a master curve, whose values [`parse_dma`] checks afterwards.
+    Frequency,
+    /// A temperature column, a frequency column being ignored: a sweep at one frequency,
+    /// its moduli and the order of its temperatures checked row by row.
+    Temperature,
+}
+
+/// The one reader of [`parse_dma`] and [`parse_temperature_sweep`]: the header, then each
+/// row's abscissa and Young's modulus, with at least two rows.
+fn parse_table<A>(
+    text: &str,
+    poisson_ratio: f64,
+    order: RowOrder,
+) -> Result<ModulusTable<A>, DmaError> {
+    let table = Table::open(text, DIALECT)?.ok_or(DmaError::NoHeader)?;
+    let cells = header_cells(&table)?;
+    let delimiter = table.delimiter;
+    // a sweep's temperature column: (index, unit, name)
+    let (temperature, frequency_column) = match order {
+        RowOrder::Frequency => (None, FrequencyColumn::Required),
+        RowOrder::Temperature => {
+            let (index, unit) =
+                temperature_column(&table, &cells)?.ok_or_else(|| DmaError::MissingColumn {
+                    line: table.header.line,
+                    what: "temperature".into(),
+                    found: column_names(&cells),
+                })?;
+            let name = cells[index].0.clone();
+            (Some((index, unit, name)), FrequencyColumn::Ignored)
+        }
+    };
+    let columns = ModulusColumns::from_header(
+        cells,
+        table.header.line,
+        delimiter,
+        poisson_ratio,
+        frequency_column,
+    )?;
+    let mut rows = ModulusTable {
+        abscissa: vec![],
+        storage: vec![],
+        loss: vec![],
+        lines: vec![],
+        from_shear: columns.from_shear,
+        ordered_by: PhantomData,
+    };
+    for row in table {
+        let Record { line, fields } = row?;
+        let (abscissa, modulus) = match &temperature {
+            None => columns.read_row(&fields, line)?,
+            Some((index, unit, name)) => {
+                let modulus = columns.read_modulus(&fields, line)?;
+                let t = read_temperature(&fields, line, (*index, unit), name, delimiter)?;
+                check_positive_moduli(&modulus, line)?;
+                if let Some(&previous) = rows.abscissa.last() {
+                    if t <= previous {
+                        let what = if t == previous { "repeats" } else { "is below" };
+                        return Err(DmaError::BadValue {
+                            line,
+                            reason: format!(
+                                "temperature {t} K {what} the previous one ({previous} K); sort \
+                                 the sweep by increasing temperature"
+                            ),
+                        });
+                    }
+                }
+                (t, modulus)
+            }
+        };
+        rows.abscissa.push(abscissa);
+        rows.storage.push(modulus.storage);
+        rows.loss.push(modulus.loss);
+        rows.lines.push(line);
+    }
+    if rows.abscissa.len() < 2 {
+        return Err(DmaError::TooFewRows {
+            found: rows.abscissa.len(),
+        });
+    }
+    Ok(rows)
 }
 
 /// Whether a header name is a temperature, and the unit its snake-case suffix gives.
@@ -652,102 +765,6 @@ pub(crate) fn read_temperature(
     })
 }
 
-/// A temperature sweep at one frequency read from a table (module documentation, the
-/// same columns with a temperature in place of the frequency), in Young's moduli.
-#[derive(Debug, Clone, PartialEq)]
-pub struct TemperatureSweepTable {
-    /// Temperatures, K, strictly increasing.
-    pub temperature: Vec<f64>,
-    /// Storage moduli E', Pa.
-    pub storage: Vec<f64>,
-    /// Loss moduli E'', Pa.
-    pub loss: Vec<f64>,
-    /// 1-based source line of each row.
-    pub lines: Vec<usize>,
-    /// `true` if the file gave shear moduli (converted with `E = 2(1+ν)G`).
-    pub from_shear: bool,
-}
-
-/// Parses the text of a temperature sweep: a temperature column ([`temperature_column`],
-/// required) and the modulus columns of a DMA table; a frequency column, if any, is ignored
-/// (the sweep's frequency is stated by the compound file). Temperatures must increase
-/// strictly and moduli be positive and finite; errors name the line.
-pub fn parse_temperature_sweep(
-    text: &str,
-    poisson_ratio: f64,
-) -> Result<TemperatureSweepTable, DmaError> {
-    let syntax = |e: SyntaxError| DmaError::Syntax {
-        line: e.line,
-        reason: e.reason,
-    };
-    let table = Table::open(text, DIALECT)
-        .map_err(syntax)?
-        .ok_or(DmaError::NoHeader)?;
-    let cells = header_cells(&table)?;
-    let found = cells
-        .iter()
-        .map(|c| c.0.clone())
-        .collect::<Vec<_>>()
-        .join(", ");
-    let (t_index, t_unit) =
-        temperature_column(&table, &cells)?.ok_or_else(|| DmaError::MissingColumn {
-            line: table.header.line,
-            what: "temperature".into(),
-            found,
-        })?;
-    let t_name = cells[t_index].0.clone();
-    let delimiter = table.delimiter;
-    let columns = ModulusColumns::from_header(
-        cells,
-        table.header.line,
-        delimiter,
-        poisson_ratio,
-        FrequencyColumn::Ignored,
-    )?;
-    let mut sweep = TemperatureSweepTable {
-        temperature: vec![],
-        storage: vec![],
-        loss: vec![],
-        lines: vec![],
-        from_shear: columns.from_shear,
-    };
-    for row in table {
-        let Record { line, fields } = row.map_err(syntax)?;
-        let modulus = columns.read_modulus(&fields, line)?;
-        let t = read_temperature(&fields, line, (t_index, &t_unit), &t_name, delimiter)?;
-        check_positive_moduli(&modulus, line)?;
-        let bad = |reason: String| Err(DmaError::BadValue { line, reason });
-        if let Some(&previous) = sweep.temperature.last() {
-            if t <= previous {
-                let what = if t == previous { "repeats" } else { "is below" };
-                return bad(format!(
-                    "temperature {t} K {what} the previous one ({previous} K); sort the sweep by \
-                     increasing temperature"
-                ));
-            }
-        }
-        sweep.temperature.push(t);
-        sweep.storage.push(modulus.storage);
-        sweep.loss.push(modulus.loss);
-        sweep.lines.push(line);
-    }
-    if sweep.temperature.len() < 2 {
-        return Err(DmaError::TooFewRows {
-            found: sweep.temperature.len(),
-        });
-    }
-    Ok(sweep)
-}
-
-/// Reads a temperature sweep from bytes (checks for binary data, empty input and size
-/// first).
-pub fn read_temperature_sweep(
-    bytes: &[u8],
-    poisson_ratio: f64,
-) -> Result<TemperatureSweepTable, DmaError> {
-    parse_temperature_sweep(&decode(bytes)?, poisson_ratio)
-}
-
 fn same_kind(a: Role, b: Role) -> bool {
     std::mem::discriminant(&a) == std::mem::discriminant(&b)
 }
@@ -792,7 +809,7 @@ mod tests {
             0.5,
         )
         .unwrap();
-        assert!(close(t.omega[0], TAU, ROUND_TRIP));
+        assert!(close(t.omega()[0], TAU, ROUND_TRIP));
         assert!(close(t.storage[1], 9e6, ROUND_TRIP));
         assert!(close(t.loss[0], 5e5, ROUND_TRIP));
         assert_eq!(t.lines, vec![2, 3]);
@@ -804,7 +821,7 @@ mod tests {
         let text = "\u{feff}# exported by DMA 2000\r\n% sample: tread\r\nFreq (rad/s);G' (kPa);tan delta\r\n1,5;1000;0,25\r\n\r\n15;1200,5;0,3\r\n\r\n\r\n";
         let t = parse_dma(text, 0.5).unwrap();
         assert!(t.from_shear);
-        assert!(close(t.omega[0], 1.5, ROUND_TRIP));
+        assert!(close(t.omega()[0], 1.5, ROUND_TRIP));
         // E = 2(1 + ν) G = 3 G for ν = 0.5
         assert!(close(t.storage[1], 3.0 * 1.2005e6, ROUND_TRIP));
         assert!(close(t.loss[1], 3.0 * 1.2005e6 * 0.3, ROUND_TRIP));
@@ -817,7 +834,7 @@ mod tests {
         let text = "\"frequency [Hz]\",\"temperature, nominal [C]\",\"E' [MPa]\",E'' [MPa]\n\
                     1,\"20,0\",8,0.5\n10,20,9,0.7\n";
         let t = parse_dma(text, 0.5).unwrap();
-        assert!(close(t.omega[1], 10.0 * TAU, ROUND_TRIP));
+        assert!(close(t.omega()[1], 10.0 * TAU, ROUND_TRIP));
         assert!(close(t.storage[0], 8e6, ROUND_TRIP) && close(t.loss[0], 5e5, ROUND_TRIP));
         // Quoted decimal-comma numbers in a semicolon table.
         let t = parse_dma(
@@ -825,7 +842,7 @@ mod tests {
             0.5,
         )
         .unwrap();
-        assert!(close(t.omega[0], 1.5 * TAU, ROUND_TRIP));
+        assert!(close(t.omega()[0], 1.5 * TAU, ROUND_TRIP));
         assert!(close(t.loss[0], 8e6 * 0.25, ROUND_TRIP));
         // In a comma table a quoted "1,000" is not guessed to be 1 or 1000.
         let e = parse_dma("f [Hz],E' [Pa],E'' [Pa]\n1,\"1,000\",5\n2,3,4\n", 0.5)
@@ -886,7 +903,7 @@ mod tests {
             .collect();
         let t = parse_dma(&write_dma(&omega, &moduli), 0.5).unwrap();
         for i in 0..omega.len() {
-            assert!(close(t.omega[i], omega[i], ROUND_TRIP));
+            assert!(close(t.omega()[i], omega[i], ROUND_TRIP));
             assert!(close(t.storage[i], moduli[i].storage, ROUND_TRIP));
             assert!(close(t.loss[i], moduli[i].loss, ROUND_TRIP));
         }
@@ -935,8 +952,8 @@ mod tests {
         .unwrap();
         // −20 + 273.15 in binary: one rounding
         assert!(
-            close(t.temperature[0], 253.15, ROUND_TRIP)
-                && close(t.temperature[1], 293.15, ROUND_TRIP)
+            close(t.temperature()[0], 253.15, ROUND_TRIP)
+                && close(t.temperature()[1], 293.15, ROUND_TRIP)
         );
         assert!(close(t.storage[0], 8e8, ROUND_TRIP) && close(t.loss[1], 7e5, ROUND_TRIP));
         assert_eq!(t.lines, vec![2, 3]);
@@ -947,7 +964,7 @@ mod tests {
         )
         .unwrap();
         assert!(t.from_shear);
-        assert!(close(t.temperature[0], 253.15, ROUND_TRIP));
+        assert!(close(t.temperature()[0], 253.15, ROUND_TRIP));
         assert!(close(t.loss[1], 3.0 * 3e6 * 0.1, ROUND_TRIP));
     }
 

@@ -207,7 +207,7 @@ proptest! {
         // Moduli in Pa are read bit for bit; ω goes through Hz (ω/2π, then 2π f).
         prop_assert_eq!(&table.storage, &rows.iter().map(|r| r.1).collect::<Vec<_>>());
         prop_assert_eq!(&table.loss, &rows.iter().map(|r| r.2).collect::<Vec<_>>());
-        for (read, written) in table.omega.iter().zip(&omega) {
+        for (read, written) in table.omega().iter().zip(&omega) {
             prop_assert!(close(*read, *written, ROUND_TRIP), "{} vs {}", read, written);
         }
         prop_assert!(!table.from_shear);
@@ -224,7 +224,7 @@ proptest! {
         let cells: Vec<Vec<f64>> = rows.iter().map(|&(w, s, l)| vec![w, s, l]).collect();
         let (text, at) = layout.write(&header, &cells);
         let table = parse_dma(&text, 0.5).unwrap();
-        prop_assert_eq!(&table.omega, &rows.iter().map(|r| r.0).collect::<Vec<_>>());
+        prop_assert_eq!(table.omega(), &rows.iter().map(|r| r.0).collect::<Vec<_>>());
         prop_assert_eq!(&table.storage, &rows.iter().map(|r| r.1).collect::<Vec<_>>());
         prop_assert_eq!(&table.loss, &rows.iter().map(|r| r.2).collect::<Vec<_>>());
         prop_assert_eq!(&table.lines, &at);

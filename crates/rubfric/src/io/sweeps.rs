@@ -18,10 +18,10 @@
 //!
 //! Errors name the line (and the column).
 
-use super::delimited::{Record, SyntaxError, Table};
+use super::delimited::{Record, Table};
 use super::dma::{
-    check_positive_moduli, header_cells, read_temperature, temperature_column, DmaError,
-    FrequencyColumn, ModulusColumns, DIALECT,
+    check_positive_moduli, column_names, header_cells, read_temperature, temperature_column,
+    DmaError, FrequencyColumn, ModulusColumns, DIALECT,
 };
 use super::text::{decode, TextError};
 use crate::fit::IsothermalSweep;
@@ -60,21 +60,13 @@ type Row = (f64, f64, f64, usize);
 
 /// Parses a sweep table. `poisson_ratio` converts shear moduli to Young's.
 pub fn parse_sweeps(text: &str, poisson_ratio: f64) -> Result<SweepTable, SweepError> {
-    let syntax = |e: SyntaxError| DmaError::Syntax {
-        line: e.line,
-        reason: e.reason,
-    };
     let table = Table::open(text, DIALECT)
-        .map_err(syntax)?
+        .map_err(DmaError::from)?
         .ok_or(DmaError::NoHeader)?;
     let header_line = table.header.line;
     let delimiter = table.delimiter;
     let cells = header_cells(&table)?;
-    let found = cells
-        .iter()
-        .map(|c| c.0.clone())
-        .collect::<Vec<_>>()
-        .join(", ");
+    let found = column_names(&cells);
     let (t_index, t_unit) =
         temperature_column(&table, &cells)?.ok_or(SweepError::MissingTemperature {
             line: header_line,
@@ -93,7 +85,7 @@ pub fn parse_sweeps(text: &str, poisson_ratio: f64) -> Result<SweepTable, SweepE
     // (temperature, rows), in order of first appearance
     let mut groups: Vec<(f64, Vec<Row>)> = Vec::new();
     for row in table {
-        let Record { line, fields } = row.map_err(syntax)?;
+        let Record { line, fields } = row.map_err(DmaError::from)?;
         let kelvin = read_temperature(&fields, line, (t_index, &t_unit), &t_column, delimiter)?;
         let (omega, modulus) = columns.read_row(&fields, line)?;
         let bad = |reason: String| Err(SweepError::BadValue { line, reason });
