@@ -272,49 +272,89 @@ fn table_object(py: Python<'_>, table: &ResultsTable) -> PyResult<TableObject> {
     Ok((table.columns.clone(), columns))
 }
 
-// ---------------------------------------------------------------- compounds
+// ---------------------------------------------------------------- compounds and surfaces
 
-/// How a compound was given, enough to load it again elsewhere (pickling, Dask workers):
-/// `builtin:NAME` or a path (`spec`), or compound TOML text and its base directory
-/// (`table`), with the bytes of every file read.
+/// How a compound or a surface was given, enough to load it again elsewhere (pickling, Dask
+/// workers): the source's `kind` and `text` (a name, a path or TOML text, its relative paths
+/// against `base`), with the bytes of every file read. The kinds are those of
+/// [`PyCompound::load`] and [`PySurface::load`].
 #[derive(Clone)]
-struct CompoundState {
+struct SourceState {
     kind: String,
     text: String,
     base: String,
     files: FileState,
 }
 
+impl SourceState {
+    fn new(kind: impl Into<String>, text: String, base: String) -> Self {
+        Self {
+            kind: kind.into(),
+            text,
+            base,
+            files: Vec::new(),
+        }
+    }
+
+    /// What `read` makes of this source and its files, read without the GIL; the state
+    /// comes back with the bytes of every file read.
+    fn load<T: Send>(
+        mut self,
+        py: Python<'_>,
+        read: impl FnOnce(&Self, &InputFiles) -> Result<T, String> + Send,
+    ) -> PyResult<(Arc<T>, Self)> {
+        let (value, files) = py.detach(|| {
+            let files = input_files(&self.files);
+            (read(&self, &files), files.files())
+        });
+        self.files = files_state(&files);
+        Ok((Arc::new(value.map_err(bad_input)?), self))
+    }
+
+    /// `(kind, text, base, files)` for `from_state`, with `middle` (a surface's PSD table)
+    /// before the files.
+    fn to_tuple<'py>(
+        &self,
+        py: Python<'py>,
+        middle: Vec<Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyTuple>> {
+        let mut items = vec![
+            self.kind.clone().into_pyobject(py)?.into_any(),
+            self.text.clone().into_pyobject(py)?.into_any(),
+            self.base.clone().into_pyobject(py)?.into_any(),
+        ];
+        items.extend(middle);
+        items.push(files_object(py, &self.files)?.into_any());
+        PyTuple::new(py, items)
+    }
+}
+
+// ---------------------------------------------------------------- compounds
+
 /// A compound: its viscoelastic modulus, shift and optional thermal and adhesion data.
 #[pyclass(module = "rubfric._native", name = "Compound", frozen)]
 struct PyCompound {
     compound: Arc<Compound>,
-    state: CompoundState,
+    state: SourceState,
 }
 
 impl PyCompound {
-    fn load(py: Python<'_>, mut state: CompoundState) -> PyResult<Self> {
-        let (compound, files) = py.detach(|| {
-            let files = input_files(&state.files);
-            let compound = match state.kind.as_str() {
-                "spec" => resolve_compound_with(&state.text, &files).map_err(|e| {
-                    if state.text.starts_with("builtin:") {
-                        e.to_string()
-                    } else {
-                        format!("{}: {e}", state.text)
-                    }
-                }),
-                "table" => parse_compound_with(&state.text, Path::new(&state.base), &files)
-                    .map_err(|e| format!("compound table: {e}")),
-                other => Err(format!("unknown compound source '{other}'")),
-            };
-            (compound, files.files())
-        });
-        state.files = files_state(&files);
-        Ok(Self {
-            compound: Arc::new(compound.map_err(bad_input)?),
-            state,
-        })
+    /// Loads a compound from its source: `spec`, text `builtin:NAME` or a path; `table`,
+    /// text the compound TOML.
+    fn load(py: Python<'_>, state: SourceState) -> PyResult<Self> {
+        let (compound, state) = state.load(py, |state, files| match state.kind.as_str() {
+            "spec" => resolve_compound_with(&state.text, files).map_err(|e| {
+                if state.text.starts_with("builtin:") {
+                    e.to_string()
+                } else {
+                    format!("{}: {e}", state.text)
+                }
+            }),
+            "table" => parse_compound_with(&state.text, Path::new(&state.base), files)
+                .map_err(|e| format!("compound table: {e}")),
+            other => Err(format!("unknown compound source '{other}'")),
+        })?;
+        Ok(Self { compound, state })
     }
 }
 
@@ -328,43 +368,21 @@ impl PyCompound {
         } else {
             format!("builtin:{name}")
         };
-        Self::load(
-            py,
-            CompoundState {
-                kind: "spec".into(),
-                text,
-                base: String::new(),
-                files: Vec::new(),
-            },
-        )
+        Self::load(py, SourceState::new("spec", text, String::new()))
     }
 
     /// A compound TOML file (and the DMA/shift tables it names).
     #[staticmethod]
     fn from_toml(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
-        Self::load(
-            py,
-            CompoundState {
-                kind: "spec".into(),
-                text: path.display().to_string(),
-                base: String::new(),
-                files: Vec::new(),
-            },
-        )
+        let path = path.display().to_string();
+        Self::load(py, SourceState::new("spec", path, String::new()))
     }
 
     /// A compound from the text of a compound TOML file; relative paths against `base`.
     #[staticmethod]
     fn from_toml_text(py: Python<'_>, text: String, base: PathBuf) -> PyResult<Self> {
-        Self::load(
-            py,
-            CompoundState {
-                kind: "table".into(),
-                text,
-                base: base.display().to_string(),
-                files: Vec::new(),
-            },
-        )
+        let base = base.display().to_string();
+        Self::load(py, SourceState::new("table", text, base))
     }
 
     /// Rebuilds a compound from [`Self::state`] (pickling).
@@ -376,29 +394,16 @@ impl PyCompound {
         base: String,
         files: FileState,
     ) -> PyResult<Self> {
-        Self::load(
-            py,
-            CompoundState {
-                kind,
-                text,
-                base,
-                files,
-            },
-        )
+        let state = SourceState {
+            files,
+            ..SourceState::new(kind, text, base)
+        };
+        Self::load(py, state)
     }
 
     /// (kind, text, base, files): how to load this compound again, with the bytes read.
     fn state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let s = &self.state;
-        PyTuple::new(
-            py,
-            [
-                s.kind.clone().into_pyobject(py)?.into_any(),
-                s.text.clone().into_pyobject(py)?.into_any(),
-                s.base.clone().into_pyobject(py)?.into_any(),
-                files_object(py, &s.files)?.into_any(),
-            ],
-        )
+        self.state.to_tuple(py, Vec::new())
     }
 
     #[getter]
@@ -505,80 +510,59 @@ impl PyCompound {
 
 // ---------------------------------------------------------------- surfaces
 
-/// How a surface was given: `builtin` (text = name), `file` (text = path), `table` (text =
-/// surface TOML, base), `psd` (q, C), with the bytes of every file read.
-#[derive(Clone)]
-struct SurfaceState {
-    kind: String,
-    text: String,
-    base: String,
-    q: Vec<f64>,
-    c: Vec<f64>,
-    files: FileState,
-}
-
 /// A rough surface, as the friction models see it.
 #[pyclass(module = "rubfric._native", name = "Surface", frozen)]
 struct PySurface {
     surface: Arc<Surface>,
-    state: SurfaceState,
+    state: SourceState,
+    /// The PSD table of a surface from Python (kind `psd`): q (rad/m) and C(q) (m^4);
+    /// empty for the other kinds.
+    psd: (Vec<f64>, Vec<f64>),
 }
 
 impl PySurface {
-    fn load(py: Python<'_>, mut state: SurfaceState) -> PyResult<Self> {
-        let (surface, files) = py.detach(|| {
-            let files = input_files(&state.files);
-            let surface = (|| -> Result<Surface, String> {
-                let spec = match state.kind.as_str() {
-                    "builtin" => SurfaceSpec::Builtin(state.text.clone()),
-                    "file" => {
-                        let path = PathBuf::from(&state.text);
-                        if !state.files.iter().any(|(p, _)| *p == state.text) && !path.is_file() {
-                            return Err(format!("file '{}' not found", path.display()));
-                        }
-                        SurfaceSpec::File(path)
+    /// Loads a surface from its source: `builtin`, text the name; `file`, text the path;
+    /// `table`, text the surface TOML; `psd`, the table `psd` (empty for the other kinds).
+    fn load(py: Python<'_>, state: SourceState, psd: (Vec<f64>, Vec<f64>)) -> PyResult<Self> {
+        let (surface, state) = state.load(py, |state, files| {
+            let spec = match state.kind.as_str() {
+                "builtin" => SurfaceSpec::Builtin(state.text.clone()),
+                "file" => {
+                    let path = PathBuf::from(&state.text);
+                    if !state.files.iter().any(|(p, _)| *p == state.text) && !path.is_file() {
+                        return Err(format!("file '{}' not found", path.display()));
                     }
-                    "table" => parse_surface_table(&state.text, Path::new(&state.base))
-                        .map_err(|e| format!("surface table: {e}"))?,
-                    "psd" => {
-                        let n = state.q.len();
-                        let psd = TabulatedPsd::new(state.q.clone(), state.c.clone())
-                            .map_err(|e| format!("from_psd: {e}"))?;
-                        return Ok(Surface {
-                            description: format!(
-                                "PSD table from Python ({n} points, q = {:e} to {:e} 1/m)",
-                                state.q[0],
-                                state.q[n - 1]
-                            ),
-                            psd: Some(Arc::new(psd)),
-                            kluppel: None,
-                            greta: None,
-                            wavy: None,
-                            anisotropic: None,
-                        });
-                    }
-                    other => return Err(format!("unknown surface source '{other}'")),
-                };
-                resolve_surface_with(&spec, &files).map_err(|e| e.to_string())
-            })();
-            (surface, files.files())
-        });
-        state.files = files_state(&files);
+                    SurfaceSpec::File(path)
+                }
+                "table" => parse_surface_table(&state.text, Path::new(&state.base))
+                    .map_err(|e| format!("surface table: {e}"))?,
+                "psd" => {
+                    let (q, c) = &psd;
+                    let n = q.len();
+                    let table = TabulatedPsd::new(q.clone(), c.clone())
+                        .map_err(|e| format!("from_psd: {e}"))?;
+                    return Ok(Surface {
+                        description: format!(
+                            "PSD table from Python ({n} points, q = {:e} to {:e} 1/m)",
+                            q[0],
+                            q[n - 1]
+                        ),
+                        psd: Some(Arc::new(table)),
+                        kluppel: None,
+                        greta: None,
+                        wavy: None,
+                        anisotropic: None,
+                    });
+                }
+                other => return Err(format!("unknown surface source '{other}'")),
+            };
+            resolve_surface_with(&spec, files).map_err(|e| e.to_string())
+        })?;
         Ok(Self {
-            surface: Arc::new(surface.map_err(bad_input)?),
+            surface,
             state,
+            psd,
         })
-    }
-
-    fn of(kind: &str, text: String, base: String) -> SurfaceState {
-        SurfaceState {
-            kind: kind.into(),
-            text,
-            base,
-            q: Vec::new(),
-            c: Vec::new(),
-            files: Vec::new(),
-        }
     }
 }
 
@@ -588,23 +572,23 @@ impl PySurface {
     #[staticmethod]
     fn builtin(py: Python<'_>, name: &str) -> PyResult<Self> {
         let name = name.strip_prefix("builtin:").unwrap_or(name);
-        Self::load(py, Self::of("builtin", name.into(), String::new()))
+        let state = SourceState::new("builtin", name.into(), String::new());
+        Self::load(py, state, Default::default())
     }
 
     /// A surface file as `--surface` reads it: a PSD CSV (`.csv`), a surface TOML
     /// (`.toml`) or a topography in any instrument format of the CLI (with its sidecar).
     #[staticmethod]
     fn from_file(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
-        Self::load(
-            py,
-            Self::of("file", path.display().to_string(), String::new()),
-        )
+        let state = SourceState::new("file", path.display().to_string(), String::new());
+        Self::load(py, state, Default::default())
     }
 
     /// A surface from the text of a surface TOML table; relative paths against `base`.
     #[staticmethod]
     fn from_toml_text(py: Python<'_>, text: String, base: PathBuf) -> PyResult<Self> {
-        Self::load(py, Self::of("table", text, base.display().to_string()))
+        let state = SourceState::new("table", text, base.display().to_string());
+        Self::load(py, state, Default::default())
     }
 
     /// An isotropic 2-D PSD table `C(q)` (Persson convention, m^4 at rad/m).
@@ -622,9 +606,8 @@ impl PySurface {
                 c.len()
             )));
         }
-        let mut state = Self::of("psd", String::new(), String::new());
-        (state.q, state.c) = (q, c);
-        Self::load(py, state)
+        let state = SourceState::new("psd", String::new(), String::new());
+        Self::load(py, state, (q, c))
     }
 
     /// Rebuilds a surface from [`Self::state`] (pickling).
@@ -639,33 +622,21 @@ impl PySurface {
         c: Vec<f64>,
         files: FileState,
     ) -> PyResult<Self> {
-        Self::load(
-            py,
-            SurfaceState {
-                kind,
-                text,
-                base,
-                q,
-                c,
-                files,
-            },
-        )
+        let state = SourceState {
+            files,
+            ..SourceState::new(kind, text, base)
+        };
+        Self::load(py, state, (q, c))
     }
 
     /// (kind, text, base, q, c, files): how to load this surface again.
     fn state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let s = &self.state;
-        PyTuple::new(
-            py,
-            [
-                s.kind.clone().into_pyobject(py)?.into_any(),
-                s.text.clone().into_pyobject(py)?.into_any(),
-                s.base.clone().into_pyobject(py)?.into_any(),
-                s.q.clone().into_pyobject(py)?.into_any(),
-                s.c.clone().into_pyobject(py)?.into_any(),
-                files_object(py, &s.files)?.into_any(),
-            ],
-        )
+        let (q, c) = &self.psd;
+        let psd = vec![
+            q.clone().into_pyobject(py)?.into_any(),
+            c.clone().into_pyobject(py)?.into_any(),
+        ];
+        self.state.to_tuple(py, psd)
     }
 
     #[getter]
@@ -1298,7 +1269,7 @@ fn build_master_curve<'py>(
     }
     let compound = PyCompound::load(
         py,
-        CompoundState {
+        SourceState {
             kind: "table".into(),
             text: toml_text.clone(),
             base: base.display().to_string(),
