@@ -13,6 +13,7 @@
 //!   Farroni-Russo-Timpone seed's Fig. 17). One figure per instance and temperature, drawn
 //!   where the run has more than one pressure; not among the default plots.
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
@@ -437,12 +438,9 @@ impl Data<'_> {
                 for t in 0..self.plan.temperatures.len() {
                     let c = &self.values[self.chunk_index(instance, t, pressure, standstill)];
                     let col = colour(t);
-                    curves.push(Curve {
-                        points: v.iter().zip(&c.points).map(|(&v, p)| (v, p.mu)).collect(),
-                        colour: col,
-                        dash: None,
-                        width: 3,
-                    });
+                    let (curve, band) = mu_series(v, c, col, None);
+                    curves.push(curve);
+                    bands.extend(band);
                     for (k, _) in inst.contribution_names.iter().enumerate() {
                         curves.push(Curve {
                             points: v
@@ -456,9 +454,6 @@ impl Data<'_> {
                         });
                     }
                     legend.push((celsius_label(self.plan.temperatures[t]), col, None));
-                    if let Some(b) = band_of(v, c) {
-                        bands.push((b, col));
-                    }
                 }
                 if !inst.contribution_names.is_empty() {
                     legend.push(("total μ".into(), BLACK, None));
@@ -499,15 +494,10 @@ impl Data<'_> {
                     let mut bands = Vec::new();
                     for i in 0..self.plan.instances.len() {
                         let c = &self.values[self.chunk_index(i, t, pressure, standstill)];
-                        if let Some(b) = band_of(v, c) {
-                            bands.push((b, colour(i)));
-                        }
-                        curves.push(Curve {
-                            points: v.iter().zip(&c.points).map(|(&v, p)| (v, p.mu)).collect(),
-                            colour: colour(i),
-                            dash: DASHES[(i / PALETTE.len()) % DASHES.len()],
-                            width: 3,
-                        });
+                        let dash = DASHES[(i / PALETTE.len()) % DASHES.len()];
+                        let (curve, band) = mu_series(v, c, colour(i), dash);
+                        curves.push(curve);
+                        bands.extend(band);
                     }
                     let panel = panel.titled(
                         &format!("T = {}", celsius_label(self.plan.temperatures[t])),
@@ -803,16 +793,32 @@ where
 /// A band to shade: `(v, low, high)` per velocity and its colour.
 type ShadedBand = (Vec<(f64, f64, f64)>, RGBColor);
 
-/// The band of a chunk as `(v, low, high)` per velocity (NaN where a point has none), if
-/// its instance has one.
-fn band_of(v: &[f64], c: &ChunkValues) -> Option<Vec<(f64, f64, f64)>> {
-    let bands = c.bands.as_ref()?;
-    Some(
-        v.iter()
-            .zip(bands)
-            .map(|(&v, b)| (v, b.low, b.high))
-            .collect(),
-    )
+/// The μ(v) curve of a chunk, drawn 3 px wide, and in the same colour its band as
+/// `(v, low, high)` per velocity (NaN where a point has none) if its instance has one.
+fn mu_series(
+    v: &[f64],
+    c: &ChunkValues,
+    colour: RGBColor,
+    dash: Option<(u32, u32)>,
+) -> (Curve, Option<ShadedBand>) {
+    let curve = Curve {
+        points: v.iter().zip(&c.points).map(|(&v, p)| (v, p.mu)).collect(),
+        colour,
+        dash,
+        width: 3,
+    };
+    let band = c.bands.as_ref().map(|bands| {
+        let edges = v.iter().zip(bands).map(|(&v, b)| (v, b.low, b.high));
+        (edges.collect(), colour)
+    });
+    (curve, band)
+}
+
+/// The outline of a band `(v, low, high)`: its upper edge forward, then its lower edge
+/// back.
+fn band_outline(band: &[(f64, f64, f64)]) -> impl Iterator<Item = (f64, f64)> + '_ {
+    let upper = band.iter().map(|q| (q.0, q.2));
+    upper.chain(band.iter().rev().map(|q| (q.0, q.1)))
 }
 
 /// The legend line of a shaded band.
@@ -837,11 +843,7 @@ where
     for (band, colour) in bands {
         let runs = band.split(|q| !(q.1.is_finite() && q.2.is_finite()));
         for run in runs.filter(|r| r.len() >= 2) {
-            let outline: Vec<(f64, f64)> = run
-                .iter()
-                .map(|q| (q.0, q.2))
-                .chain(run.iter().rev().map(|q| (q.0, q.1)))
-                .collect();
+            let outline: Vec<(f64, f64)> = band_outline(run).collect();
             chart.draw_series(std::iter::once(Polygon::new(
                 outline,
                 colour.mix(0.2).filled(),
@@ -861,25 +863,41 @@ fn linear_mu_chart<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let (vlo, vhi) = log_range(v.iter().copied()).unwrap_or((1e-6, 10.0));
-    let band_ends = || {
-        bands
-            .iter()
-            .flat_map(|(b, _)| b.iter().flat_map(|q| [q.1, q.2]))
-    };
-    let ymax = curves
+    let velocities = log_range(v.iter().copied()).unwrap_or((1e-6, 10.0));
+    let ys = curves
         .iter()
         .flat_map(|c| c.points.iter().map(|p| p.1))
-        .chain(band_ends())
-        .filter(|y| y.is_finite())
-        .fold(0.0, f64::max);
-    let ymin = curves
-        .iter()
-        .flat_map(|c| c.points.iter().map(|p| p.1))
-        .chain(band_ends())
-        .filter(|y| y.is_finite())
-        .fold(0.0, f64::min);
+        .chain(
+            bands
+                .iter()
+                .flat_map(|(b, _)| b.iter().flat_map(|q| [q.1, q.2])),
+        );
+    let mut chart = linear_chart(area, velocities, linear_range(ys), y_desc, 22)?;
+    draw_bands(&mut chart, bands)?;
+    draw_curves(&mut chart, curves)
+}
+
+/// The range of a linear axis over `ys` (the finite ones) and 0: from the least to 8 %
+/// above the greatest, or to 1 above the least where that is not above it.
+fn linear_range(ys: impl Iterator<Item = f64>) -> (f64, f64) {
+    let finite = ys.filter(|y| y.is_finite());
+    let (ymin, ymax) = finite.fold((0.0, 0.0), |(lo, hi), y| (f64::min(lo, y), f64::max(hi, y)));
     let ymax = if ymax > ymin { ymax * 1.08 } else { ymin + 1.0 };
+    (ymin, ymax)
+}
+
+/// The chart of μ (linear, `y`) against log v (`v`) of the run's μ(v) plots and the fit's,
+/// its axes drawn with `y_desc`, in `desc_size` pt.
+fn linear_chart<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    (vlo, vhi): (f64, f64),
+    (ymin, ymax): (f64, f64),
+    y_desc: &str,
+    desc_size: u32,
+) -> Result<LinearChart<'a, DB>, Box<dyn Error>>
+where
+    DB::ErrorType: 'static,
+{
     let mut chart = ChartBuilder::on(area)
         .margin(16)
         .margin_right(30)
@@ -893,13 +911,15 @@ where
         .x_label_formatter(&decade_label)
         .y_label_formatter(&|y| trim(*y, 2))
         .label_style((FONT, 18))
-        .axis_desc_style((FONT, 22))
+        .axis_desc_style((FONT, desc_size))
         .light_line_style(BLACK.mix(0.05))
         .bold_line_style(BLACK.mix(0.15))
         .draw()?;
-    draw_bands(&mut chart, bands)?;
-    draw_curves(&mut chart, curves)
+    Ok(chart)
 }
+
+/// A chart of [`linear_chart`]: linear y against log x.
+type LinearChart<'a, DB> = ChartContext<'a, DB, Cartesian2d<LogCoord<f64>, RangedCoordf64>>;
 
 fn log_log_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -1013,46 +1033,20 @@ where
             .map(|d| d.0)
             .chain(p.curve.iter().map(|c| c.0))
     });
-    let (vlo, vhi) = log_range(velocities).unwrap_or((1e-6, 10.0));
-    let ys: Vec<f64> = panels
-        .iter()
-        .flat_map(|p| {
-            p.data
-                .iter()
-                .map(|d| d.1)
-                .chain(p.curve.iter().flat_map(|c| [c.2, c.3]))
-        })
-        .filter(|y| y.is_finite())
-        .collect();
-    let ymax = ys.iter().copied().fold(0.0, f64::max);
-    let ymin = ys.iter().copied().fold(0.0, f64::min);
-    let ymax = if ymax > ymin { ymax * 1.08 } else { ymin + 1.0 };
-    let mut chart = ChartBuilder::on(&area)
-        .margin(16)
-        .margin_right(30)
-        .x_label_area_size(60)
-        .y_label_area_size(80)
-        .build_cartesian_2d((vlo..vhi).log_scale(), ymin..ymax)?;
-    chart
-        .configure_mesh()
-        .x_desc("sliding velocity v (m/s)")
-        .y_desc("friction coefficient μ (points: measured; line: fitted, band: 95 %)")
-        .x_label_formatter(&decade_label)
-        .y_label_formatter(&|y| trim(*y, 2))
-        .label_style((FONT, 18))
-        .axis_desc_style((FONT, 20))
-        .light_line_style(BLACK.mix(0.05))
-        .bold_line_style(BLACK.mix(0.15))
-        .draw()?;
+    let velocities = log_range(velocities).unwrap_or((1e-6, 10.0));
+    let ys = panels.iter().flat_map(|p| {
+        p.data
+            .iter()
+            .map(|d| d.1)
+            .chain(p.curve.iter().flat_map(|c| [c.2, c.3]))
+    });
+    let y_desc = "friction coefficient μ (points: measured; line: fitted, band: 95 %)";
+    let mut chart = linear_chart(&area, velocities, linear_range(ys), y_desc, 20)?;
     for (i, p) in panels.iter().enumerate() {
         let c = colour(i);
-        let band: Vec<(f64, f64)> = p
-            .curve
-            .iter()
-            .map(|q| (q.0, q.3))
-            .chain(p.curve.iter().rev().map(|q| (q.0, q.2)))
-            .filter(|q| q.1.is_finite())
-            .collect();
+        let edges: Vec<(f64, f64, f64)> = p.curve.iter().map(|q| (q.0, q.2, q.3)).collect();
+        // one polygon through the finite edge points (unlike draw_bands, which leaves gaps)
+        let band: Vec<(f64, f64)> = band_outline(&edges).filter(|q| q.1.is_finite()).collect();
         if band.len() > 2 {
             chart.draw_series(std::iter::once(Polygon::new(band, c.mix(0.2).filled())))?;
         }
