@@ -757,6 +757,23 @@ struct FittedFile {
     fit: Option<Spanned<FitTable>>,
 }
 
+/// The value of `key` in a table read with its spans, or an error at the table, under the
+/// dotted `path`, saying what is `missing`.
+fn table_entry<'t>(
+    text: &str,
+    table: &'t Spanned<OptionTable>,
+    key: &str,
+    path: &str,
+    missing: &str,
+) -> Result<&'t Spanned<toml::Value>, TomlError> {
+    table
+        .get_ref()
+        .iter()
+        .find(|(k, _)| k.get_ref() == key)
+        .map(|(_, value)| value)
+        .ok_or_else(|| error_at(text, path, table, missing))
+}
+
 #[derive(Debug, Deserialize)]
 struct FitTable {
     residuals: Option<Spanned<String>>,
@@ -849,42 +866,31 @@ fn parse_fitted(
         let key = format!("fit.correlation_order ('{n}')");
         let (spec, central) =
             uncertain_option(entry, choice, sweep, n).map_err(|m| error_at(text, &key, name, m))?;
-        let fitted_value = fitted_options
-            .get_ref()
-            .iter()
-            .find(|(k, _)| k.get_ref() == n)
-            .ok_or_else(|| {
-                error_at(
-                    text,
-                    &format!("models.{}.{n}", choice.name),
-                    fitted_options,
-                    "missing: the fitted value of a parameter with a standard error",
-                )
-            })?;
-        let x = match spec.convert(fitted_value.1.get_ref()) {
+        let fitted_key = format!("models.{}.{n}", choice.name);
+        let fitted_value = table_entry(
+            text,
+            fitted_options,
+            n,
+            &fitted_key,
+            "missing: the fitted value of a parameter with a standard error",
+        )?;
+        let x = match spec.convert(fitted_value.get_ref()) {
             Ok(crate::friction::OptionValue::Number(x)) => x,
             Ok(other) => {
                 return Err(error_at(
                     text,
-                    &format!("models.{}.{n}", choice.name),
-                    fitted_value.1,
+                    &fitted_key,
+                    fitted_value,
                     format!("{other} is not a number"),
                 ))
             }
-            Err(m) => {
-                return Err(error_at(
-                    text,
-                    &format!("models.{}.{n}", choice.name),
-                    fitted_value.1,
-                    m,
-                ))
-            }
+            Err(m) => return Err(error_at(text, &fitted_key, fitted_value, m)),
         };
         if (x - central).abs() > FITTED_VALUE_TOLERANCE * x.abs().max(central.abs()) {
             return Err(error_at(
                 text,
-                &format!("models.{}.{n}", choice.name),
-                fitted_value.1,
+                &fitted_key,
+                fitted_value,
                 format!(
                     "the fitted value {} differs from the scenario's {} in [models.{}]: the standard errors and correlations describe the fitted values; take them from this file",
                     shown_option(&spec, x),
@@ -893,32 +899,22 @@ fn parse_fitted(
                 ),
             ));
         }
-        let (_, se) = errors
-            .get_ref()
-            .iter()
-            .find(|(k, _)| k.get_ref() == n)
-            .ok_or_else(|| {
-                error_at(
-                    text,
-                    &format!("fit.standard_errors.{n}"),
-                    errors,
-                    "missing: every parameter of correlation_order needs its standard error",
-                )
-            })?;
+        let se = table_entry(
+            text,
+            errors,
+            n,
+            &format!("fit.standard_errors.{n}"),
+            "missing: every parameter of correlation_order needs its standard error",
+        )?;
         let sigma = spread_value(se.get_ref(), spread_kind(&spec), central)
             .map_err(|m| error_at(text, &format!("fit.standard_errors.{n}"), se, m))?;
-        let (_, row) = correlation
-            .get_ref()
-            .iter()
-            .find(|(k, _)| k.get_ref() == n)
-            .ok_or_else(|| {
-                error_at(
-                    text,
-                    &format!("fit.correlation.{n}"),
-                    correlation,
-                    "missing: one row per parameter of correlation_order",
-                )
-            })?;
+        let row = table_entry(
+            text,
+            correlation,
+            n,
+            &format!("fit.correlation.{n}"),
+            "missing: one row per parameter of correlation_order",
+        )?;
         let row_values = number_matrix(&toml::Value::Array(vec![row.get_ref().clone()]))
             .map_err(|m| error_at(text, &format!("fit.correlation.{n}"), row, m))?;
         if row_values[0].len() != order.get_ref().len() {
